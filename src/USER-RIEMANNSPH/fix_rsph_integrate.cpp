@@ -1,0 +1,380 @@
+/* ----------------------------------------------------------------------
+   riemannsph: fix rsph/integrate (see fix_rsph_integrate.h)
+------------------------------------------------------------------------- */
+
+#include "fix_rsph_integrate.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "output.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using RiemannSPH::StiffenedEOS;
+
+/* fix ID group rsph/integrate eos I rho0 c0 gamma p0 [eos ...] [wall I]
+       [gravity gx gy gz] [scheme rk4|rk2|euler] [cfl C] [dt adaptive|fixed] [dtmax T] */
+FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), scheme(RK4), cfl(0.375), adaptive(1), dtmax(0.0),
+    nmax(0), x0(nullptr), vol0(nullptr), m0(nullptr), mom0(nullptr), kx(nullptr),
+    kvol(nullptr), km(nullptr), kmom(nullptr), last_dt_limit(0.0)
+{
+  time_integrate = 1;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  gravity[0] = gravity[1] = gravity[2] = 0.0;
+  const int nt = atom->ntypes + 1;
+  eos_.assign(nt, StiffenedEOS());
+  eos_set_.assign(nt, 0);
+  wall_.assign(nt, 0);
+
+  int iarg = 3;
+  auto need = [&](int n) {
+    if (iarg + n + 1 > narg)
+      utils::missing_cmd_args(FLERR, std::string("fix rsph/integrate ") + arg[iarg], error);
+  };
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "eos") {
+      need(5);
+      int lo, hi;
+      utils::bounds(FLERR, arg[iarg + 1], 1, atom->ntypes, lo, hi, error);
+      StiffenedEOS e;
+      e.rho0 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      e.c0 = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      e.gamma = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+      e.p0 = utils::numeric(FLERR, arg[iarg + 5], false, lmp);
+      if (e.rho0 <= 0.0)
+        error->all(FLERR, "fix rsph/integrate: eos rho0 must be > 0 (reference density), got {}",
+                   e.rho0);
+      if (e.c0 <= 0.0)
+        error->all(FLERR, "fix rsph/integrate: eos c0 must be > 0 (sound speed), got {}", e.c0);
+      if (e.gamma < 1.0)
+        error->all(FLERR, "fix rsph/integrate: eos gamma must be >= 1, got {}", e.gamma);
+      for (int t = lo; t <= hi; t++) eos_[t] = e, eos_set_[t] = 1;
+      iarg += 6;
+    } else if (key == "wall") {
+      need(1);
+      int lo, hi;
+      utils::bounds(FLERR, arg[iarg + 1], 1, atom->ntypes, lo, hi, error);
+      for (int t = lo; t <= hi; t++) wall_[t] = 1;
+      iarg += 2;
+    } else if (key == "gravity") {
+      need(3);
+      for (int a = 0; a < 3; a++) gravity[a] = utils::numeric(FLERR, arg[iarg + 1 + a], false, lmp);
+      iarg += 4;
+    } else if (key == "scheme") {
+      need(1);
+      const std::string s = arg[iarg + 1];
+      if (s == "rk4") scheme = RK4;
+      else if (s == "rk2") scheme = RK2;
+      else if (s == "euler") scheme = EULER;
+      else error->all(FLERR, "fix rsph/integrate: unknown scheme '{}' (use rk4, rk2 or euler)", s);
+      iarg += 2;
+    } else if (key == "cfl") {
+      need(1);
+      cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (cfl <= 0.0) error->all(FLERR, "fix rsph/integrate: cfl must be > 0, got {}", cfl);
+      iarg += 2;
+    } else if (key == "dt") {
+      need(1);
+      const std::string s = arg[iarg + 1];
+      if (s == "adaptive") adaptive = 1;
+      else if (s == "fixed") adaptive = 0;
+      else error->all(FLERR, "fix rsph/integrate: dt must be 'adaptive' or 'fixed', got '{}'", s);
+      iarg += 2;
+    } else if (key == "dtmax") {
+      need(1);
+      dtmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else
+      error->all(FLERR,
+                 "fix rsph/integrate: unknown keyword '{}' (known: eos, wall, gravity, scheme, "
+                 "cfl, dt, dtmax)",
+                 key);
+  }
+  if (domain->dimension == 2 && gravity[2] != 0.0)
+    error->all(FLERR, "fix rsph/integrate: gravity z component must be 0 in 2D");
+}
+
+FixRsphIntegrate::~FixRsphIntegrate()
+{
+  memory->destroy(x0);
+  memory->destroy(vol0);
+  memory->destroy(m0);
+  memory->destroy(mom0);
+  memory->destroy(kx);
+  memory->destroy(kvol);
+  memory->destroy(km);
+  memory->destroy(kmom);
+}
+
+int FixRsphIntegrate::setmask()
+{
+  return FINAL_INTEGRATE | END_OF_STEP;
+}
+
+void FixRsphIntegrate::init()
+{
+  if (!atom->style_match("rsph"))
+    error->all(FLERR, "fix rsph/integrate requires atom_style rsph (found atom_style {})",
+               atom->get_style());
+  if (!force->pair_match("^rsph$", 1, 0)) error->all(FLERR, "fix rsph/integrate requires pair_style rsph");
+  if (modify->get_fix_by_style("^rsph/integrate$").size() > 1)
+    error->all(FLERR, "Only one fix rsph/integrate may be defined");
+
+  // every fluid type present in the group needs an EOS
+  int missing = 0;
+  const int *type = atom->type, *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && !wall_[type[i]] && !eos_set_[type[i]]) missing = MAX(missing, type[i]);
+  int all = 0;
+  MPI_Allreduce(&missing, &all, 1, MPI_INT, MPI_MAX, world);
+  if (all)
+    error->all(FLERR,
+               "fix rsph/integrate: atom type {} has no EOS: add 'eos {} rho0 c0 gamma p0' or "
+               "declare it 'wall {}'",
+               all, all, all);
+}
+
+bool FixRsphIntegrate::integrated(int i) const
+{
+  return (atom->mask[i] & groupbit) && !wall_[atom->type[i]];
+}
+
+void FixRsphIntegrate::setup(int /*vflag*/)
+{
+  // m = rho V where the mass is not set yet (create_atoms + set), then rho = m/V
+  int bad = 0;
+  double *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
+  tagint badtag = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!integrated(i)) continue;
+    if (m[i] <= 0.0) {
+      if (rho[i] <= 0.0 || vol[i] <= 0.0) {
+        bad = 1;
+        badtag = atom->tag[i];
+        continue;
+      }
+      m[i] = rho[i] * vol[i];
+    }
+    if (vol[i] <= 0.0) {
+      bad = 1;
+      badtag = atom->tag[i];
+      continue;
+    }
+    rho[i] = m[i] / vol[i];
+  }
+  int anybad = 0;
+  MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
+  if (anybad) {
+    tagint t = 0;
+    MPI_Allreduce(&badtag, &t, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    error->all(FLERR,
+               "fix rsph/integrate: atom {} has no volume or density: give every fluid particle "
+               "'set ... volume V' and 'set ... sph/rho RHO' (or a data file) before the run",
+               t);
+  }
+  const double limit = cfl_limit_dt();
+  if (adaptive) {
+    double dt = limit;
+    if (dtmax > 0.0) dt = MIN(dt, dtmax);
+    if (dt != update->dt) {
+      update->update_time();
+      update->dt = dt;
+      update->dt_default = 0;
+      if (force->pair) force->pair->reset_dt();
+      for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+      output->reset_dt();
+    }
+  } else if (update->dt > limit * (1.0 + 1e-12)) {
+    error->all(FLERR,
+               "fix rsph/integrate: timestep {:.6g} is above the acoustic CFL limit {:.6g} "
+               "(cfl {} * R/(c+|v|)): use 'timestep {:.6g}' or smaller, or 'dt adaptive'",
+               update->dt, limit, cfl, limit);
+  }
+}
+
+double FixRsphIntegrate::cfl_limit_dt()
+{
+  double dtmin = 1e300;
+  const int *type = atom->type;
+  double **v = atom->v, *rho = atom->rho;
+  double **cut = force->pair->cutsq;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!integrated(i)) continue;
+    const int t = type[i];
+    const double R = sqrt(cut[t][t]);
+    const double c = eos_[t].sound_speed(rho[i]);
+    const double vv = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    dtmin = MIN(dtmin, cfl * R / (c + vv));
+  }
+  double all;
+  MPI_Allreduce(&dtmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  last_dt_limit = all;
+  return all;
+}
+
+void FixRsphIntegrate::grow(int n)
+{
+  if (n <= nmax) return;
+  nmax = atom->nmax;
+  memory->grow(x0, nmax, 3, "rsph/integrate:x0");
+  memory->grow(vol0, nmax, "rsph/integrate:vol0");
+  memory->grow(m0, nmax, "rsph/integrate:m0");
+  memory->grow(mom0, nmax, 3, "rsph/integrate:mom0");
+  memory->grow(kx, nmax, 3, "rsph/integrate:kx");
+  memory->grow(kvol, nmax, "rsph/integrate:kvol");
+  memory->grow(km, nmax, "rsph/integrate:km");
+  memory->grow(kmom, nmax, 3, "rsph/integrate:kmom");
+}
+
+// ksum += w * (current rates)
+void FixRsphIntegrate::accumulate(double w)
+{
+  double **f = atom->f, **vest = atom->vest, *m = atom->rmass;
+  double *dm = atom->drho, *dvol = atom->desph;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!integrated(i)) continue;
+    for (int a = 0; a < 3; a++) {
+      kx[i][a] += w * vest[i][a];
+      kmom[i][a] += w * (f[i][a] + m[i] * gravity[a]);
+    }
+    kvol[i] += w * dvol[i];
+    km[i] += w * dm[i];
+  }
+}
+
+// y = y_n + a dt (current rates)
+void FixRsphIntegrate::set_stage(double a)
+{
+  const double h = a * update->dt;
+  double **x = atom->x, **f = atom->f, **vest = atom->vest, **v = atom->v;
+  double *m = atom->rmass, *vol = atom->vfrac, *dm = atom->drho, *dvol = atom->desph;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!integrated(i)) continue;
+    double mom[3];
+    for (int c = 0; c < 3; c++) mom[c] = mom0[i][c] + h * (f[i][c] + m[i] * gravity[c]);
+    for (int c = 0; c < 3; c++) x[i][c] = x0[i][c] + h * vest[i][c];
+    vol[i] = vol0[i] + h * dvol[i];
+    m[i] = m0[i] + h * dm[i];
+    for (int c = 0; c < 3; c++) v[i][c] = mom[c] / m[i];
+    update_primitives(i);
+  }
+}
+
+void FixRsphIntegrate::update_primitives(int i)
+{
+  atom->rho[i] = atom->rmass[i] / atom->vfrac[i];
+}
+
+void FixRsphIntegrate::stage_force()
+{
+  comm->forward_comm();    // ghosts: x, v, rho, V, v0
+  const int nall = force->newton ? atom->nlocal + atom->nghost : atom->nlocal;
+  memset(&atom->f[0][0], 0, sizeof(double) * 3 * nall);
+  memset(atom->drho, 0, sizeof(double) * nall);
+  memset(atom->desph, 0, sizeof(double) * nall);
+  force->pair->compute(0, 0);
+  if (force->newton) comm->reverse_comm();
+}
+
+void FixRsphIntegrate::final_integrate()
+{
+  const int nlocal = atom->nlocal;
+  grow(nlocal);
+  double **x = atom->x, **v = atom->v;
+  double *m = atom->rmass, *vol = atom->vfrac;
+  for (int i = 0; i < nlocal; i++) {
+    for (int c = 0; c < 3; c++) {
+      x0[i][c] = x[i][c];
+      mom0[i][c] = m[i] * v[i][c];
+      kx[i][c] = kmom[i][c] = 0.0;
+    }
+    vol0[i] = vol[i];
+    m0[i] = m[i];
+    kvol[i] = km[i] = 0.0;
+  }
+
+  static const double a_rk2[] = {1.0}, b_rk2[] = {0.5, 0.5};
+  static const double a_rk4[] = {0.5, 0.5, 1.0}, b_rk4[] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
+  static const double b_eul[] = {1.0};
+  const double *a = nullptr, *b = b_eul;
+  int nstage = 1;
+  if (scheme == RK2) a = a_rk2, b = b_rk2, nstage = 2;
+  if (scheme == RK4) a = a_rk4, b = b_rk4, nstage = 4;
+
+  accumulate(b[0]);    // k1: LAMMPS's own force evaluation at y_n
+  for (int s = 1; s < nstage; s++) {
+    set_stage(a[s - 1]);
+    stage_force();
+    accumulate(b[s]);
+  }
+
+  const double dt = update->dt;
+  for (int i = 0; i < nlocal; i++) {
+    if (!integrated(i)) continue;
+    for (int c = 0; c < 3; c++) x[i][c] = x0[i][c] + dt * kx[i][c];
+    vol[i] = vol0[i] + dt * kvol[i];
+    m[i] = m0[i] + dt * km[i];
+    for (int c = 0; c < 3; c++) v[i][c] = (mom0[i][c] + dt * kmom[i][c]) / m[i];
+    update_primitives(i);
+  }
+}
+
+void FixRsphIntegrate::end_of_step()
+{
+  const double limit = cfl_limit_dt();
+  if (!adaptive) {
+    if (update->dt > limit * (1.0 + 1e-12))
+      error->all(FLERR,
+                 "fix rsph/integrate: at step {} the timestep {:.6g} exceeds the acoustic CFL limit "
+                 "{:.6g}: lower 'timestep' or use 'dt adaptive'",
+                 update->ntimestep, update->dt, limit);
+    return;
+  }
+  double dt = limit;
+  if (dtmax > 0.0) dt = MIN(dt, dtmax);
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+double FixRsphIntegrate::compute_scalar()
+{
+  return last_dt_limit;
+}
+
+// 1: total mass of the integrated particles, 2-4: their total momentum
+double FixRsphIntegrate::compute_vector(int n)
+{
+  double local = 0.0;
+  double *m = atom->rmass;
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!integrated(i)) continue;
+    local += (n == 0) ? m[i] : m[i] * v[i][n - 1];
+  }
+  double all = 0.0;
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}

@@ -1,0 +1,70 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   riemannsph: fix rsph/integrate
+   Owns the per-type stiffened EOS and the wall types, adds gravity, and
+   advances {x, V, m, m v} with an explicit Runge-Kutta scheme (classical
+   RK4 by default, RK2 Heun or forward Euler on request). Stage 1 uses the
+   rates of LAMMPS's own force evaluation; the other stages re-run the pair
+   style inside final_integrate on the same neighbour list. The time step
+   follows the acoustic CFL condition dt = cfl * min R_i/(c_i + |v_i|).
+------------------------------------------------------------------------- */
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(rsph/integrate,FixRsphIntegrate);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_RSPH_INTEGRATE_H
+#define LMP_FIX_RSPH_INTEGRATE_H
+
+#include "fix.h"
+#include "rsph_eos.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixRsphIntegrate : public Fix {
+ public:
+  FixRsphIntegrate(class LAMMPS *, int, char **);
+  ~FixRsphIntegrate() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void final_integrate() override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+  // read by pair rsph and fix rsph/shift
+  const RiemannSPH::StiffenedEOS &eos(int itype) const { return eos_[itype]; }
+  bool is_wall(int itype) const { return wall_[itype] != 0; }
+  const int *wall_flags() const { return wall_.data(); }
+  double gravity[3];
+  double cfl_limit_dt();    // largest stable dt now (collective)
+
+ private:
+  enum Scheme { EULER, RK2, RK4 };
+  Scheme scheme;
+  double cfl;
+  int adaptive;
+  double dtmax;
+  std::vector<RiemannSPH::StiffenedEOS> eos_;
+  std::vector<int> eos_set_, wall_;
+
+  int nmax;
+  double **x0, *vol0, *m0, **mom0;    // state at the start of the step
+  double **kx, *kvol, *km, **kmom;    // weighted sum of the stage rates
+  double last_dt_limit;
+
+  bool integrated(int i) const;
+  void grow(int);
+  void accumulate(double weight);
+  void set_stage(double a);
+  void stage_force();
+  void update_primitives(int i);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,107 @@
+/* ----------------------------------------------------------------------
+   riemannsph: fix rsph/shift (see fix_rsph_shift.h)
+------------------------------------------------------------------------- */
+
+#include "fix_rsph_shift.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_rsph_integrate.h"
+#include "force.h"
+#include "modify.h"
+#include "pair_rsph.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* fix ID group rsph/shift [mach M | uref U] [cap C] [surface L1] [near L2] */
+FixRsphShift::FixRsphShift(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), mach(0.1), uref(-1.0), cap(0.25), lam_surface(0.55), lam_near(0.9),
+    pair(nullptr), fint(nullptr), maxshift(0.0)
+{
+  scalar_flag = 1;
+  global_freq = 1;
+  extscalar = 0;
+  int iarg = 3;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("fix rsph/shift ") + arg[iarg], error);
+    const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (strcmp(arg[iarg], "mach") == 0) mach = val, uref = -1.0;
+    else if (strcmp(arg[iarg], "uref") == 0) uref = val;
+    else if (strcmp(arg[iarg], "cap") == 0) cap = val;
+    else if (strcmp(arg[iarg], "surface") == 0) lam_surface = val;
+    else if (strcmp(arg[iarg], "near") == 0) lam_near = val;
+    else
+      error->all(FLERR, "fix rsph/shift: unknown keyword '{}' (known: mach, uref, cap, surface, near)",
+                 arg[iarg]);
+    if (val < 0.0) error->all(FLERR, "fix rsph/shift: {} must be >= 0, got {}", arg[iarg], val);
+    iarg += 2;
+  }
+  if (lam_near < lam_surface)
+    error->all(FLERR, "fix rsph/shift: near ({}) must not be below surface ({})", lam_near,
+               lam_surface);
+}
+
+int FixRsphShift::setmask()
+{
+  return 0;    // no per-step hook: pair rsph calls transport_velocity() inside each force evaluation
+}
+
+void FixRsphShift::init()
+{
+  pair = dynamic_cast<PairRsph *>(force->pair_match("^rsph$", 1, 0));
+  if (!pair) error->all(FLERR, "fix rsph/shift requires pair_style rsph");
+  auto fints = modify->get_fix_by_style("^rsph/integrate$");
+  if (fints.size() != 1) error->all(FLERR, "fix rsph/shift requires one fix rsph/integrate");
+  fint = dynamic_cast<FixRsphIntegrate *>(fints[0]);
+}
+
+void FixRsphShift::transport_velocity()
+{
+  const int dim = domain->dimension;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask, *type = atom->type;
+  double **v = atom->v, **vest = atom->vest;
+  const double *lambda = pair->lambda;
+  double **gradc = pair->gradc, **normal = pair->normal;
+  maxshift = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int t = type[i];
+    if (fint->is_wall(t)) continue;
+    const double lam = lambda[i];
+    if (lam < lam_surface) continue;
+    const double R = pair->support * pair->dx[t][t];
+    const double U = uref >= 0.0 ? uref : mach * fint->eos(t).c0;
+    double dv[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < dim; a++) dv[a] = -U * R * gradc[i][a];
+    if (lam < lam_near) {    // near the surface: tangential shifting only
+      double dn = 0.0;
+      for (int a = 0; a < dim; a++) dn += dv[a] * normal[i][a];
+      for (int a = 0; a < dim; a++) dv[a] -= dn * normal[i][a];
+    }
+    double s2 = 0.0, v2 = 0.0;
+    for (int a = 0; a < dim; a++) s2 += dv[a] * dv[a], v2 += v[i][a] * v[i][a];
+    const double smax = cap * sqrt(v2);
+    double s = sqrt(s2);
+    if (s > smax) {
+      const double k = smax / s;
+      for (int a = 0; a < dim; a++) dv[a] *= k;
+      s = smax;
+    }
+    for (int a = 0; a < dim; a++) vest[i][a] += dv[a];
+    if (s > maxshift) maxshift = s;
+  }
+}
+
+double FixRsphShift::compute_scalar()
+{
+  double all = 0.0;
+  MPI_Allreduce(&maxshift, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return all;
+}

@@ -1,0 +1,601 @@
+/* ----------------------------------------------------------------------
+   riemannsph: pair_style rsph (see pair_rsph.h)
+------------------------------------------------------------------------- */
+
+#include "pair_rsph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_rsph_integrate.h"
+#include "fix_rsph_shift.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "rsph_kernel.h"
+#include "rsph_linalg.h"
+#include "rsph_riemann.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace RiemannSPH;
+
+namespace {
+enum { COMM_NONE, COMM_PASS1, COMM_GRAD };
+// number of pass-1 sums: B (sym), grad C, sum drho g, sum dv (x) g
+constexpr int nacc_for(int d) { return d == 2 ? 3 + 2 + 2 + 4 : 6 + 3 + 3 + 9; }
+constexpr int ngrad_for(int d) { return d == 2 ? 2 + 4 : 3 + 9; }
+// index of B_ab in the upper-triangle storage
+template <int DIM> constexpr int sym(int a, int b)
+{
+  if (a > b) { int t = a; a = b; b = t; }
+  return DIM == 2 ? a + b : (a == 0 ? b : a + b + 1);
+}
+}    // namespace
+
+PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  no_virial_fdotr_compute = 1;
+  support = 0.0;
+  limiter = Limiter::MINMOD;
+  dx = cut = nullptr;
+  fint = nullptr;
+  fshift = nullptr;
+  nmax = 0;
+  pres = csnd = lambda = nullptr;
+  acc = grad = gradc = normal = nullptr;
+  nacc = ngrad = 0;
+  commstage = COMM_NONE;
+  wall = nullptr;
+  comm_forward = ngrad_for(3) + 3;
+  comm_reverse = nacc_for(3);
+}
+
+PairRsph::~PairRsph()
+{
+  if (copymode) return;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(cut);
+    memory->destroy(dx);
+  }
+  memory->destroy(pres);
+  memory->destroy(csnd);
+  memory->destroy(lambda);
+  memory->destroy(acc);
+  memory->destroy(grad);
+  memory->destroy(gradc);
+  memory->destroy(normal);
+}
+
+void PairRsph::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(cut, n, n, "pair:cut");
+  memory->create(dx, n, n, "pair:dx");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) setflag[i][j] = 0, dx[i][j] = 0.0;
+}
+
+/* pair_style rsph [support R/dx] [limiter minmod|vanleer|none|first] */
+void PairRsph::settings(int narg, char **arg)
+{
+  support = (domain->dimension == 3) ? 3.0 : 4.0;
+  limiter = Limiter::MINMOD;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "support") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph support", error);
+      support = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (support <= 1.0)
+        error->all(FLERR, "pair_style rsph: support (kernel radius R/dx) must be > 1, got {}",
+                   support);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "limiter") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph limiter", error);
+      const std::string l = arg[iarg + 1];
+      if (l == "minmod") limiter = Limiter::MINMOD;
+      else if (l == "vanleer") limiter = Limiter::VANLEER;
+      else if (l == "none") limiter = Limiter::NONE;
+      else if (l == "first") limiter = Limiter::FIRSTORDER;
+      else
+        error->all(FLERR, "pair_style rsph: unknown limiter '{}' (use minmod, vanleer, none or first)",
+                   l);
+      iarg += 2;
+    } else
+      error->all(FLERR,
+                 "pair_style rsph: unknown keyword '{}' (known: support, limiter)", arg[iarg]);
+  }
+}
+
+/* pair_coeff I J dx   (particle spacing; the kernel radius is support*dx) */
+void PairRsph::coeff(int narg, char **arg)
+{
+  if (narg != 3)
+    error->all(FLERR, "pair_coeff for rsph takes 3 arguments: I J dx (the particle spacing), got {}",
+               narg);
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double d = utils::numeric(FLERR, arg[2], false, lmp);
+  if (d <= 0.0) error->all(FLERR, "pair_coeff rsph: the particle spacing dx must be > 0, got {}", d);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      dx[i][j] = d;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+}
+
+void PairRsph::init_style()
+{
+  if (!atom->rho_flag || !atom->vfrac_flag || !atom->rmass_flag || !atom->vest_flag ||
+      !atom->style_match("rsph"))
+    error->all(FLERR, "pair_style rsph requires atom_style rsph (found atom_style {})",
+               atom->get_style());
+  auto fints = modify->get_fix_by_style("^rsph/integrate$");
+  if (fints.size() != 1)
+    error->all(FLERR,
+               "pair_style rsph requires exactly one fix rsph/integrate (it defines the EOS of each "
+               "atom type), found {}",
+               fints.size());
+  fint = dynamic_cast<FixRsphIntegrate *>(fints[0]);
+  auto fsh = modify->get_fix_by_style("^rsph/shift$");
+  if (fsh.size() > 1) error->all(FLERR, "Only one fix rsph/shift may be defined");
+  fshift = fsh.empty() ? nullptr : dynamic_cast<FixRsphShift *>(fsh[0]);
+  wall = fint->wall_flags();
+
+  const int d = domain->dimension;
+  nacc = nacc_for(d);
+  ngrad = ngrad_for(d);
+  comm_forward = ngrad + 3;
+  comm_reverse = nacc;
+  neighbor->add_request(this);
+}
+
+double PairRsph::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    if (setflag[i][i] == 0 || setflag[j][j] == 0)
+      error->all(FLERR, "pair_coeff rsph {} {} is not set and cannot be mixed: add pair_coeff {} {} dx",
+                 i, j, i, j);
+    dx[i][j] = 0.5 * (dx[i][i] + dx[j][j]);
+  }
+  dx[j][i] = dx[i][j];
+  cut[i][j] = cut[j][i] = support * dx[i][j];
+  return cut[i][j];
+}
+
+void PairRsph::grow()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(pres);
+  memory->destroy(csnd);
+  memory->destroy(lambda);
+  memory->destroy(acc);
+  memory->destroy(grad);
+  memory->destroy(gradc);
+  memory->destroy(normal);
+  memory->create(pres, nmax, "pair:pres");
+  memory->create(csnd, nmax, "pair:csnd");
+  memory->create(lambda, nmax, "pair:lambda");
+  memory->create(acc, nmax, nacc, "pair:acc");
+  memory->create(grad, nmax, ngrad, "pair:grad");
+  memory->create(gradc, nmax, 3, "pair:gradc");
+  memory->create(normal, nmax, 3, "pair:normal");
+}
+
+void PairRsph::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow();
+  if (domain->dimension == 2) dispatch<2>();
+  else dispatch<3>();
+}
+
+template <int DIM> void PairRsph::dispatch()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
+  const double *rho = atom->rho;
+
+  // EOS once per atom (owned and ghost), so that the pair loop has no pow()
+  for (int i = 0; i < nall; i++) {
+    const int t = type[i];
+    if (wall[t]) {
+      pres[i] = csnd[i] = 0.0;
+      continue;
+    }
+    const StiffenedEOS &e = fint->eos(t);
+    pres[i] = e.pressure(rho[i]);
+    csnd[i] = e.sound_speed(rho[i]);
+  }
+
+  const int nn = force->newton_pair ? nall : atom->nlocal;
+  memset(&acc[0][0], 0, sizeof(double) * nn * nacc);
+  if (force->newton_pair) pass1<DIM, 1>();
+  else pass1<DIM, 0>();
+  if (force->newton_pair) {
+    commstage = COMM_PASS1;
+    comm->reverse_comm(this);
+  }
+  finish_pass1<DIM>();
+  commstage = COMM_GRAD;
+  comm->forward_comm(this);
+  commstage = COMM_NONE;
+
+  const int nw = force->newton_pair;
+  switch (limiter) {
+    case Limiter::MINMOD: nw ? pass2<DIM, 1, 1>() : pass2<DIM, 0, 1>(); break;
+    case Limiter::VANLEER: nw ? pass2<DIM, 1, 2>() : pass2<DIM, 0, 2>(); break;
+    case Limiter::FIRSTORDER: nw ? pass2<DIM, 1, 3>() : pass2<DIM, 0, 3>(); break;
+    default: nw ? pass2<DIM, 1, 0>() : pass2<DIM, 0, 0>(); break;
+  }
+}
+
+/* pass 1: B_i = sum (x_j - x_i) (x) g V_j, g = grad_i W_ij = |F| (x_j - x_i);
+   grad C_i = sum g V_j; sum (rho_j - rho_i) g V_j; sum (v_j - v_i) (x) g V_j.
+   Walls complete B and grad C (the kernel support) but do not enter the
+   gradients of rho and v (as if their values equalled the fluid's). */
+template <int DIM, int NEWTON> void PairRsph::pass1()
+{
+  constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM;
+  const double *const *x = atom->x;
+  const double *const *v = atom->v;
+  const double *rho = atom->rho, *vol = atom->vfrac;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const int wi = wall[itype];
+    const double Vi = vol[i], rhoi = rho[i];
+    double *ai = acc[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const int wj = wall[jtype];
+      if (wi && wj) continue;
+      double d[3];
+      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - x[i][a];
+      double rsq = 0.0;
+      for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const double r = sqrt(rsq);
+      const double Fm = -wendland_f<DIM>(r, cut[itype][jtype]);    // |F| > 0
+      const double Vj = vol[j];
+      const bool doj = !wj && (NEWTON || j < nlocal);
+      double *aj = acc[j];
+      double g[3];
+      for (int a = 0; a < DIM; a++) g[a] = Fm * d[a];
+      for (int a = 0; a < DIM; a++)
+        for (int b = a; b < DIM; b++) {
+          const double t = d[a] * g[b];
+          if (!wi) ai[sym<DIM>(a, b)] += t * Vj;
+          if (doj) aj[sym<DIM>(a, b)] += t * Vi;
+        }
+      for (int a = 0; a < DIM; a++) {
+        if (!wi) ai[OC + a] += g[a] * Vj;
+        if (doj) aj[OC + a] -= g[a] * Vi;
+      }
+      if (wi || wj) continue;
+      const double drho = rho[j] - rhoi;
+      for (int a = 0; a < DIM; a++) {
+        ai[OR + a] += drho * g[a] * Vj;
+        if (doj) aj[OR + a] += drho * g[a] * Vi;
+      }
+      for (int a = 0; a < DIM; a++) {
+        const double dva = v[j][a] - v[i][a];
+        for (int b = 0; b < DIM; b++) {
+          ai[OV + a * DIM + b] += dva * g[b] * Vj;
+          if (doj) aj[OV + a * DIM + b] += dva * g[b] * Vi;
+        }
+      }
+    }
+  }
+}
+
+/* owned atoms: lambda, renormalised gradients, transport velocity v0 */
+template <int DIM> void PairRsph::finish_pass1()
+{
+  constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM;
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  double **v = atom->v, **vest = atom->vest;
+  for (int i = 0; i < nlocal; i++) {
+    double *gi = grad[i];
+    for (int k = 0; k < ngrad; k++) gi[k] = 0.0;
+    gradc[i][0] = gradc[i][1] = gradc[i][2] = 0.0;
+    normal[i][0] = normal[i][1] = normal[i][2] = 0.0;
+    for (int a = 0; a < 3; a++) vest[i][a] = v[i][a];
+    if (wall[type[i]]) {
+      lambda[i] = 1.0;
+      continue;
+    }
+    const double *ai = acc[i];
+    lambda[i] = sym_min_eigen(ai, DIM);
+    double L[9];
+    // renormalise only where B is well conditioned; near-isolated particles keep L = I
+    if (!(lambda[i] > 0.05 && sym_inverse(ai, DIM, L, 1e-12))) {
+      for (int k = 0; k < DIM * DIM; k++) L[k] = 0.0;
+      for (int a = 0; a < DIM; a++) L[a * DIM + a] = 1.0;
+    }
+    for (int a = 0; a < DIM; a++) {
+      gradc[i][a] = ai[OC + a];
+      double s = 0.0, n = 0.0;
+      for (int b = 0; b < DIM; b++) {
+        s += L[a * DIM + b] * ai[OR + b];
+        n -= L[a * DIM + b] * ai[OC + b];
+      }
+      gi[a] = s;
+      normal[i][a] = n;
+    }
+    for (int a = 0; a < DIM; a++)
+      for (int b = 0; b < DIM; b++) {
+        double s = 0.0;
+        for (int c = 0; c < DIM; c++) s += ai[OV + a * DIM + c] * L[c * DIM + b];
+        gi[DIM + a * DIM + b] = s;
+      }
+    const double nn = sqrt(normal[i][0] * normal[i][0] + normal[i][1] * normal[i][1] +
+                           normal[i][2] * normal[i][2]);
+    if (nn > 0.0)
+      for (int a = 0; a < DIM; a++) normal[i][a] /= nn;
+  }
+  if (fshift) fshift->transport_velocity();
+}
+
+/* pass 2: fluxes of seed eq. (2) with one Riemann solution per pair */
+template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
+{
+  const double *const *x = atom->x;
+  const double *const *v = atom->v;
+  const double *const *v0 = atom->vest;
+  const double *rho = atom->rho, *vol = atom->vfrac;
+  double **f = atom->f;
+  double *dm = atom->drho, *dvol = atom->desph;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const double *grav = fint->gravity;
+  const Limiter lim = static_cast<Limiter>(LIM);
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const int wi = wall[itype];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const int wj = wall[jtype];
+      if (wi && wj) continue;
+      double d[3];
+      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - x[i][a];
+      double rsq = 0.0;
+      for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const double r = sqrt(rsq);
+      const double Fm = -wendland_f<DIM>(r, cut[itype][jtype]);
+      const double ir = 1.0 / r;
+      double e[3], g[3];
+      for (int a = 0; a < DIM; a++) {
+        e[a] = d[a] * ir;
+        g[a] = Fm * d[a];    // grad_i W_ij
+      }
+      const double ViVj = vol[i] * vol[j];
+      const bool doj = NEWTON || j < nlocal;
+
+      if (wi || wj) {
+        // fluid particle k against wall particle w: mirror Riemann problem,
+        // interface moving with the wall: no mass and no convective flux.
+        const int k = wi ? j : i, w = wi ? i : j;
+        const double sgn = wi ? -1.0 : 1.0;    // e and g as seen from k
+        double uk = 0.0, uw = 0.0, hyd = 0.0, div = 0.0;
+        for (int a = 0; a < DIM; a++) {
+          const double ea = sgn * e[a];
+          uk += v[k][a] * ea;
+          uw += v[w][a] * ea;
+          hyd += grav[a] * sgn * d[a];                 // g . (x_w - x_k)
+          div += (v0[w][a] - v0[k][a]) * sgn * g[a];   // (v0_w - v0_k) . grad_k W
+        }
+        const double rk = rho[k], ck = csnd[k];
+        // hydrostatic continuation of the pressure into the wall
+        const double pR = pres[k] + rk * hyd;
+        const double rR = rk + rk * hyd / (ck * ck);
+        const double uR = 2.0 * uw - uk;
+        const StarState s = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
+        // d(mv)_k/dt = -2 V_k V_w p* grad_k W; the wall takes the reaction
+        const double fp = 2.0 * ViVj * s.p;
+        for (int a = 0; a < DIM; a++) {
+          const double fa = fp * sgn * g[a];
+          if (k < nlocal || NEWTON) f[k][a] -= fa;
+          if (w < nlocal || NEWTON) f[w][a] += fa;
+        }
+        if (k < nlocal || NEWTON) dvol[k] += ViVj * div;
+        continue;
+      }
+
+      // MUSCL reconstruction of rho and v to the midpoint
+      const double *gi = grad[i], *gj = grad[j];
+      double sri = 0.0, srj = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        sri += gi[a] * d[a];
+        srj += gj[a] * d[a];
+      }
+      const double drho = rho[j] - rho[i];
+      const double rhoL = rho[i] + 0.5 * limit(lim, sri, drho);
+      const double rhoR = rho[j] - 0.5 * limit(lim, srj, drho);
+      double vL[3], vR[3];
+      double uL = 0.0, uR = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        double svi = 0.0, svj = 0.0;
+        for (int b = 0; b < DIM; b++) {
+          svi += gi[DIM + a * DIM + b] * d[b];
+          svj += gj[DIM + a * DIM + b] * d[b];
+        }
+        const double dva = v[j][a] - v[i][a];
+        vL[a] = v[i][a] + 0.5 * limit(lim, svi, dva);
+        vR[a] = v[j][a] - 0.5 * limit(lim, svj, dva);
+        uL += vL[a] * e[a];
+        uR += vR[a] * e[a];
+      }
+      const double ci = csnd[i], cj = csnd[j];
+      // linearised EOS at the reconstructed density (no pow in the pair loop)
+      const double pL = pres[i] + ci * ci * (rhoL - rho[i]);
+      const double pR = pres[j] + cj * cj * (rhoR - rho[j]);
+      const StarState s = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj);
+      const double cm = 0.5 * (ci + cj);
+      const double rhoE = 0.5 * (rhoL + rhoR) + (s.p - 0.5 * (pL + pR)) / (cm * cm);
+      // v_E: mean tangential velocity, Riemann normal velocity
+      double vE[3], flux = 0.0, div = 0.0;
+      const double du = s.u - 0.5 * (uL + uR);
+      for (int a = 0; a < DIM; a++) {
+        vE[a] = 0.5 * (vL[a] + vR[a]) + du * e[a];
+        const double w0 = 0.5 * (v0[i][a] + v0[j][a]);
+        flux += (vE[a] - w0) * g[a];
+        div += (v0[j][a] - v0[i][a]) * g[a];
+      }
+      const double mflux = 2.0 * ViVj * rhoE * flux;    // mass leaving i through the interface
+      const double fp = 2.0 * ViVj * s.p;
+      dm[i] -= mflux;
+      dvol[i] += ViVj * div;
+      if (doj) {
+        dm[j] += mflux;
+        dvol[j] += ViVj * div;
+      }
+      for (int a = 0; a < DIM; a++) {
+        const double fa = mflux * vE[a] + fp * g[a];
+        f[i][a] -= fa;
+        if (doj) f[j][a] += fa;
+      }
+    }
+  }
+}
+
+int PairRsph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  double **vest = atom->vest;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    for (int c = 0; c < ngrad; c++) buf[m++] = grad[j][c];
+    buf[m++] = vest[j][0];
+    buf[m++] = vest[j][1];
+    buf[m++] = vest[j][2];
+  }
+  return m;
+}
+
+void PairRsph::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  double **vest = atom->vest;
+  for (int i = first; i < first + n; i++) {
+    for (int c = 0; c < ngrad; c++) grad[i][c] = buf[m++];
+    vest[i][0] = buf[m++];
+    vest[i][1] = buf[m++];
+    vest[i][2] = buf[m++];
+  }
+}
+
+int PairRsph::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < nacc; c++) buf[m++] = acc[i][c];
+  return m;
+}
+
+void PairRsph::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    for (int c = 0; c < nacc; c++) acc[j][c] += buf[m++];
+  }
+}
+
+void PairRsph::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(&dx[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairRsph::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) utils::sfread(FLERR, &dx[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&dx[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+void PairRsph::write_restart_settings(FILE *fp)
+{
+  int l = static_cast<int>(limiter);
+  fwrite(&support, sizeof(double), 1, fp);
+  fwrite(&l, sizeof(int), 1, fp);
+}
+
+void PairRsph::read_restart_settings(FILE *fp)
+{
+  int l = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &support, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &l, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&support, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&l, 1, MPI_INT, 0, world);
+  limiter = static_cast<Limiter>(l);
+}
+
+double PairRsph::memory_usage()
+{
+  return (double) nmax * (5 + nacc + ngrad + 6) * sizeof(double);
+}
+
+void *PairRsph::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "dx") == 0) return (void *) dx;
+  if (strcmp(str, "cut") == 0) return (void *) cut;
+  dim = 0;
+  if (strcmp(str, "support") == 0) return (void *) &support;
+  return nullptr;
+}

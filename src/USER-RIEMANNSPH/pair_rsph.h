@@ -1,0 +1,75 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   riemannsph: pair_style rsph
+   Riemann-ALE SPH fluxes (Vila 1999; Oger et al. 2016; seed eq. 2):
+   pass 1 accumulates the renormalisation matrix B_i, the renormalised
+   gradients of rho and v and grad C (for shifting and free-surface
+   detection); pass 2 reconstructs the pair states to the midpoint (MUSCL
+   with a limiter), solves one acoustic Riemann problem per pair on the
+   moving interface, and accumulates d(V)/dt, d(m)/dt and d(mv)/dt.
+------------------------------------------------------------------------- */
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(rsph,PairRsph);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_RSPH_H
+#define LMP_PAIR_RSPH_H
+
+#include "pair.h"
+#include "rsph_limiter.h"
+
+namespace LAMMPS_NS {
+
+class PairRsph : public Pair {
+ public:
+  PairRsph(class LAMMPS *);
+  ~PairRsph() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+  void *extract(const char *, int &) override;
+
+  double support;    // R / dx
+  double **dx;       // particle spacing per type pair; R = support * dx
+  double **cut;      // kernel support radius R per type pair
+
+  // per-atom results of pass 1 (owned atoms), read by fix rsph/shift and computes
+  double *lambda;    // smallest eigenvalue of B (1 inside, ~0.5 or less at a free surface)
+  double **gradc;    // grad C = sum_j grad_i W_ij V_j
+  double **normal;   // renormalised -L grad C, points out of the fluid
+
+ protected:
+  RiemannSPH::Limiter limiter;
+  class FixRsphIntegrate *fint;
+  class FixRsphShift *fshift;
+  int nmax;
+  double *pres, *csnd;    // pressure and sound speed, owned + ghost
+  double **acc;           // pass-1 sums, reverse-communicated
+  double **grad;          // grad rho (d) then grad v (d*d, row a = component of v)
+  int nacc, ngrad, commstage;
+  const int *wall;
+
+  void allocate();
+  void grow();
+  template <int DIM> void finish_pass1();
+  template <int DIM, int NEWTON> void pass1();
+  template <int DIM, int NEWTON, int LIM> void pass2();
+  template <int DIM> void dispatch();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

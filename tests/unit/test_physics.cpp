@@ -1,0 +1,232 @@
+// Unit tests of the header-only physics pieces: kernel, EOS, limiters,
+// Riemann solvers, small linear algebra.
+#include "rsph_eos.h"
+#include "rsph_kernel.h"
+#include "rsph_limiter.h"
+#include "rsph_linalg.h"
+#include "rsph_riemann.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace RiemannSPH;
+
+// integral of W over the plane / space (polar and spherical quadrature)
+TEST(Kernel, Normalisation2D)
+{
+  const double R = 0.37;
+  const int n = 20000;
+  double s = 0.0;
+  for (int k = 0; k < n; k++) {
+    const double r = (k + 0.5) * R / n;
+    s += wendland_w<2>(r, R) * 2.0 * M_PI * r * (R / n);
+  }
+  EXPECT_NEAR(s, 1.0, 1e-8);
+}
+
+TEST(Kernel, Normalisation3D)
+{
+  const double R = 1.7;
+  const int n = 20000;
+  double s = 0.0;
+  for (int k = 0; k < n; k++) {
+    const double r = (k + 0.5) * R / n;
+    s += wendland_w<3>(r, R) * 4.0 * M_PI * r * r * (R / n);
+  }
+  EXPECT_NEAR(s, 1.0, 1e-8);
+}
+
+// F = W'/r against a central finite difference of W, and W, F vanish at R
+TEST(Kernel, GradientMatchesFiniteDifference)
+{
+  const double R = 2.0;
+  for (double r = 0.05; r < R; r += 0.1) {
+    const double e = 1e-6;
+    const double d2 = (wendland_w<2>(r + e, R) - wendland_w<2>(r - e, R)) / (2 * e);
+    const double d3 = (wendland_w<3>(r + e, R) - wendland_w<3>(r - e, R)) / (2 * e);
+    EXPECT_NEAR(wendland_f<2>(r, R) * r, d2, 1e-7 * (1 + std::fabs(d2)));
+    EXPECT_NEAR(wendland_f<3>(r, R) * r, d3, 1e-7 * (1 + std::fabs(d3)));
+    EXPECT_LT(wendland_f<2>(r, R), 0.0);
+  }
+  EXPECT_EQ(wendland_w<2>(R, R), 0.0);
+  EXPECT_NEAR(wendland_f<3>(R, R), 0.0, 1e-300);
+}
+
+// discrete sums on a lattice: sum W V = 1, sum (x_j-x_i) (x) grad W V = I
+TEST(Kernel, LatticeConsistency)
+{
+  for (int dim = 2; dim <= 3; dim++) {
+    const double dx = 0.01, R = (dim == 2 ? 4.0 : 3.0) * dx, V = std::pow(dx, dim);
+    const int n = 5;
+    double sw = 0.0, B[3][3] = {{0}};
+    for (int i = -n; i <= n; i++)
+      for (int j = -n; j <= n; j++)
+        for (int k = (dim == 3 ? -n : 0); k <= (dim == 3 ? n : 0); k++) {
+          const double d[3] = {i * dx, j * dx, k * dx};
+          const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          if (r >= R) continue;
+          sw += (dim == 2 ? wendland_w<2>(r, R) : wendland_w<3>(r, R)) * V;
+          if (r == 0.0) continue;
+          const double F = dim == 2 ? wendland_f<2>(r, R) : wendland_f<3>(r, R);
+          for (int a = 0; a < dim; a++)
+            for (int b = 0; b < dim; b++) B[a][b] += d[a] * (-F * d[b]) * V;
+        }
+    // lattice quadrature error of the Shepard sum: ~1e-4 at R = 4dx, ~3e-3 at R = 3dx
+    EXPECT_NEAR(sw, 1.0, dim == 2 ? 1e-3 : 5e-3) << "dim " << dim;
+    for (int a = 0; a < dim; a++)
+      for (int b = 0; b < dim; b++) EXPECT_NEAR(B[a][b], a == b ? 1.0 : 0.0, 2e-3) << "dim " << dim;
+  }
+}
+
+TEST(EOS, InverseAndSoundSpeed)
+{
+  StiffenedEOS e;
+  e.rho0 = 1000.0;
+  e.c0 = 50.0;
+  e.gamma = 7.0;
+  e.p0 = 1e4;
+  EXPECT_DOUBLE_EQ(e.pressure(e.rho0), e.p0);
+  for (double rho = 900.0; rho < 1100.0; rho += 7.3) {
+    EXPECT_NEAR(e.density(e.pressure(rho)), rho, 1e-10 * rho);
+    const double h = 1e-4;
+    const double c2 = (e.pressure(rho + h) - e.pressure(rho - h)) / (2 * h);
+    EXPECT_NEAR(e.sound_speed(rho), std::sqrt(c2), 1e-6 * e.c0);
+  }
+  EXPECT_EQ(e.density(e.p0 - 2 * e.rho0 * e.c0 * e.c0 / e.gamma), 0.0);
+  StiffenedEOS bad;
+  bad.c0 = 0.0;
+  EXPECT_FALSE(bad.valid());
+}
+
+TEST(Limiter, Properties)
+{
+  std::mt19937 g(3);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int k = 0; k < 10000; k++) {
+    const double a = u(g), b = u(g);
+    const double m = minmod(a, b), vl = vanleer(a, b);
+    EXPECT_EQ(m, minmod(b, a));                    // symmetric
+    EXPECT_EQ(minmod(-a, -b), -m);                 // odd
+    if (a * b <= 0.0) {
+      EXPECT_EQ(m, 0.0);                           // extremum: first order
+      EXPECT_EQ(vl, 0.0);
+    } else {
+      EXPECT_LE(std::fabs(m), std::min(std::fabs(a), std::fabs(b)));
+      EXPECT_GT(m * a, 0.0);
+      EXPECT_LE(std::fabs(vl), 2.0 * std::min(std::fabs(a), std::fabs(b)) + 1e-15);  // TVD region
+      EXPECT_GE(std::fabs(vl), std::fabs(m) - 1e-15);
+    }
+  }
+  EXPECT_EQ(minmod(0.3, 0.3), 0.3);                 // smooth data: exact slope
+  EXPECT_EQ(vanleer(0.3, 0.3), 0.3);
+  EXPECT_EQ(limit(Limiter::NONE, 0.7, -0.1), 0.7);
+  EXPECT_EQ(limit(Limiter::FIRSTORDER, 0.7, 0.7), 0.0);
+}
+
+// acoustic solver: the jump relations hold exactly; symmetric problems
+TEST(Riemann, AcousticJumpRelations)
+{
+  const double uL = 1.3, pL = 2e5, ZL = 1.5e6, uR = -0.4, pR = 1e5, ZR = 1.2e6;
+  const StarState s = acoustic_star(uL, pL, ZL, uR, pR, ZR);
+  EXPECT_NEAR(s.p - pL, ZL * (uL - s.u), 1e-8 * pL);
+  EXPECT_NEAR(s.p - pR, ZR * (s.u - uR), 1e-8 * pL);
+  const StarState w = acoustic_wall_star(uL, pL, ZL, 0.2);
+  const StarState m = acoustic_star(uL, pL, ZL, 2 * 0.2 - uL, pL, ZL);    // explicit mirror
+  EXPECT_DOUBLE_EQ(w.u, 0.2);
+  EXPECT_NEAR(w.p, m.p, 1e-9 * w.p);
+  EXPECT_NEAR(m.u, 0.2, 1e-14);
+}
+
+namespace {
+StiffenedEOS water()
+{
+  StiffenedEOS e;
+  e.rho0 = 1000.0;
+  e.c0 = 100.0;
+  e.gamma = 7.0;
+  e.p0 = 0.0;
+  return e;
+}
+}    // namespace
+
+// exact solver: Rankine-Hugoniot for a two-shock problem and the Riemann
+// invariant for a two-rarefaction problem, checked independently of the solver.
+TEST(Riemann, ExactShockSatisfiesRankineHugoniot)
+{
+  const StiffenedEOS e = water();
+  const ExactRiemann ex(e);
+  const double rho = 1000.0, u = 5.0;    // two streams colliding at 10 m/s
+  const StarState s = ex.solve(rho, u, rho, -u);
+  EXPECT_NEAR(s.u, 0.0, 1e-10);
+  const double rs = e.density(s.p), p = e.pressure(rho);
+  // left shock moving at S: mass rho (u - S) = rs (u* - S), momentum
+  const double S = (rs * s.u - rho * u) / (rs - rho);
+  EXPECT_NEAR(rho * (u - S) * (u - S) + p, rs * (s.u - S) * (s.u - S) + s.p, 1e-8 * s.p);
+  EXPECT_GT(s.p, p + rho * e.c0 * u);    // above the acoustic estimate (convex EOS)
+}
+
+TEST(Riemann, ExactRarefactionKeepsRiemannInvariant)
+{
+  const StiffenedEOS e = water();
+  const ExactRiemann ex(e);
+  const double rho = 1000.0, u = 3.0;    // separating at 6 m/s
+  const StarState s = ex.solve(rho, -u, rho, u);
+  const double rs = e.density(s.p);
+  // u + 2c/(gamma-1) is constant across the left rarefaction
+  EXPECT_NEAR(-u + 2 * e.sound_speed(rho) / 6.0, s.u + 2 * e.sound_speed(rs) / 6.0, 1e-10);
+  EXPECT_LT(s.p, 0.0);
+}
+
+// the acoustic solver converges to the exact one at second order in the jump
+TEST(Riemann, AcousticMatchesExactForWeakWaves)
+{
+  const StiffenedEOS e = water();
+  const ExactRiemann ex(e);
+  for (int kind = 0; kind < 3; kind++) {
+    double prev = 0.0;
+    for (int k = 0; k < 5; k++) {
+      const double eps = 0.05 / std::pow(2.0, k);    // jump relative to c0
+      double rL = 1000.0, rR = 1000.0, uL = 0.0, uR = 0.0;
+      if (kind == 0) uL = eps * e.c0, uR = -eps * e.c0;             // two shocks
+      if (kind == 1) uL = -eps * e.c0, uR = eps * e.c0;             // two rarefactions
+      if (kind == 2) rL = 1000.0 * (1 + eps), rR = 1000.0;          // shock + rarefaction
+      const StarState x = ex.solve(rL, uL, rR, uR);
+      const StarState a = acoustic_star(uL, e.pressure(rL), rL * e.sound_speed(rL), uR,
+                                        e.pressure(rR), rR * e.sound_speed(rR));
+      const double err = std::fabs(a.p - x.p) / (e.rho0 * e.c0 * e.c0);
+      EXPECT_LT(err, 5.0 * eps * eps) << "kind " << kind << " eps " << eps;
+      if (k > 0 && prev > 1e-13) EXPECT_LT(err, 0.35 * prev) << "not second order, kind " << kind;
+      prev = err;
+    }
+  }
+}
+
+TEST(LinAlg, MinEigenAndInverseAgainstEigen)
+{
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 500; k++) {
+    Eigen::Matrix3d A;
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) A(a, b) = u(g);
+    Eigen::Matrix3d S = A * A.transpose() + 0.1 * Eigen::Matrix3d::Identity();
+    const double s3[6] = {S(0, 0), S(0, 1), S(0, 2), S(1, 1), S(1, 2), S(2, 2)};
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
+    EXPECT_NEAR(sym_min_eigen(s3, 3), es.eigenvalues()(0), 1e-9);
+    double inv[9];
+    ASSERT_TRUE(sym_inverse(s3, 3, inv, 1e-14));
+    Eigen::Matrix3d I = S.inverse();
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) EXPECT_NEAR(inv[3 * a + b], I(a, b), 1e-8 * I.norm());
+    Eigen::Matrix2d S2 = S.topLeftCorner<2, 2>();
+    const double s2[3] = {S2(0, 0), S2(0, 1), S2(1, 1)};
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> e2(S2);
+    EXPECT_NEAR(sym_min_eigen(s2, 2), e2.eigenvalues()(0), 1e-12);
+  }
+  const double singular[3] = {1.0, 1.0, 1.0};
+  double out[4];
+  EXPECT_FALSE(sym_inverse(singular, 2, out, 1e-12));
+}
