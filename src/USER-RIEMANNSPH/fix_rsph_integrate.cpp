@@ -134,7 +134,7 @@ void FixRsphIntegrate::init()
   if (!atom->style_match("rsph"))
     error->all(FLERR, "fix rsph/integrate requires atom_style rsph (found atom_style {})",
                atom->get_style());
-  if (!force->pair_match("^rsph$", 1, 0)) error->all(FLERR, "fix rsph/integrate requires pair_style rsph");
+  if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/integrate requires pair_style rsph");
   if (modify->get_fix_by_style("^rsph/integrate$").size() > 1)
     error->all(FLERR, "Only one fix rsph/integrate may be defined");
 

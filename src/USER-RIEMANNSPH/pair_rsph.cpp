@@ -251,8 +251,9 @@ template <int DIM> void PairRsph::dispatch()
 
 /* pass 1: B_i = sum (x_j - x_i) (x) g V_j, g = grad_i W_ij = |F| (x_j - x_i);
    grad C_i = sum g V_j; sum (rho_j - rho_i) g V_j; sum (v_j - v_i) (x) g V_j.
-   Walls complete B and grad C (the kernel support) but do not enter the
-   gradients of rho and v (as if their values equalled the fluid's). */
+   Walls complete B and grad C (the kernel support); in the gradients they
+   carry the hydrostatic continuation of the fluid density and the fluid's
+   own velocity (so they add no velocity gradient). */
 template <int DIM, int NEWTON> void PairRsph::pass1()
 {
   constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM;
@@ -264,6 +265,7 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  const double *grav = fint->gravity;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -300,8 +302,22 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
         if (!wi) ai[OC + a] += g[a] * Vj;
         if (doj) aj[OC + a] -= g[a] * Vi;
       }
-      if (wi || wj) continue;
-      const double drho = rho[j] - rhoi;
+      double drho;
+      if (wi || wj) {
+        // wall: hydrostatic continuation of the fluid density (as in pass 2),
+        // zero velocity difference
+        const int k = wi ? j : i;
+        const double sg = wi ? -1.0 : 1.0;
+        double hyd = 0.0;
+        for (int a = 0; a < DIM; a++) hyd += grav[a] * sg * d[a];
+        drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
+        for (int a = 0; a < DIM; a++) {
+          if (!wi) ai[OR + a] += drho * g[a] * Vj;
+          if (doj) aj[OR + a] += drho * g[a] * Vi;
+        }
+        continue;
+      }
+      drho = rho[j] - rhoi;
       for (int a = 0; a < DIM; a++) {
         ai[OR + a] += drho * g[a] * Vj;
         if (doj) aj[OR + a] += drho * g[a] * Vi;

@@ -12,6 +12,7 @@
 #include "version.h"
 
 #include "atom_vec_rsph.h"
+#include "compute_rsph_atom.h"
 #include "fix_rsph_integrate.h"
 #include "fix_rsph_shift.h"
 #include "pair_rsph.h"
@@ -25,6 +26,10 @@ using namespace LAMMPS_NS;
 #endif
 
 static AtomVec *avec_rsph_creator(LAMMPS *lmp) { return new AtomVecRsph(lmp); }
+static Compute *compute_atom_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeRsphAtom(lmp, argc, argv);
+}
 static Pair *pair_rsph_creator(LAMMPS *lmp) { return new PairRsph(lmp); }
 static Fix *fix_integrate_creator(LAMMPS *lmp, int argc, char **argv)
 {
@@ -70,5 +75,11 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   plugin.name = "rsph/shift";
   plugin.info = "Riemann-ALE SPH particle shifting (ALE transport velocity)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_shift_creator;
+  (*reg)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "rsph/atom";
+  plugin.info = "Riemann-ALE SPH per-atom pressure, free-surface indicator, sound speed";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_atom_creator;
   (*reg)(&plugin, lmp);
 }

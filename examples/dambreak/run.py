@@ -1,0 +1,112 @@
+"""2D dam break against Martin & Moyce (1952): surge-front error, and error against run time.
+
+    python run.py                 # CI size (a/dx = 25): checks, plot
+    python run.py --nx 25 50 100  # convergence study: table + error-vs-run-time plot
+"""
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1] / "python"))
+from riemannsph import run_input  # noqa: E402
+from riemannsph.checks import Check, write_report  # noqa: E402
+
+REF = json.loads((HERE / "reference.json").read_text())
+TMAX = 3.0
+
+
+def reference_points(tmax=TMAX):
+    pts = np.array(REF["a_1.125in"] + REF["a_2.25in"])
+    return pts[pts[:, 0] <= tmax]
+
+
+def simulate(nx, out, tend=TMAX, **kw):
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    lmp = run_input(HERE / "in.dambreak", {"nx": nx, "tend": tend, "out": out, **kw})
+    wall = time.perf_counter() - t0
+    natoms, steps = lmp.get_natoms(), lmp.extract_global("ntimestep")
+    mass = lmp.extract_fix("int", 0, 1, 0)
+    lmp.close()
+    T, Z = np.loadtxt(out / f"front_{nx}.dat", unpack=True)
+    return dict(nx=nx, T=T, Z=Z, wall=wall, natoms=natoms, steps=steps, mass=mass)
+
+
+def front_error(T, Z, tmax=TMAX):
+    ref = reference_points(tmax)
+    z = np.interp(ref[:, 0], T, Z)
+    return float(np.mean(np.abs(z - ref[:, 1]) / ref[:, 1]))
+
+
+def plot(runs, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2 if len(runs) > 1 else 1, figsize=(11 if len(runs) > 1 else 6, 4.2),
+                           squeeze=False)
+    a = ax[0][0]
+    for key, mk in (("a_1.125in", "o"), ("a_2.25in", "s")):
+        p = np.array(REF[key])
+        a.plot(p[:, 0], p[:, 1], mk, mfc="none", color="k", label=f"Martin & Moyce, a = {key[2:]}")
+    for r in runs:
+        a.plot(r["T"], r["Z"], label=f"rsph a/dx = {r['nx']} (err {100*r['err']:.1f}%)")
+    a.set_xlim(0, TMAX + 0.2)
+    a.set_ylim(0.8, 4.5)
+    a.set_xlabel(r"$T = t\sqrt{2g/a}$")
+    a.set_ylabel(r"$Z = x_{front}/a$")
+    a.legend(fontsize=8)
+    a.set_title("2D dam break, surge front")
+    if len(runs) > 1:
+        b = ax[0][1]
+        b.loglog([r["wall"] for r in runs], [100 * r["err"] for r in runs], "o-")
+        for r in runs:
+            b.annotate(f"a/dx={r['nx']}", (r["wall"], 100 * r["err"]), fontsize=8)
+        b.set_xlabel("run time [s] (1 core)")
+        b.set_ylabel("mean |Z - Z_exp|/Z_exp, T <= 3 [%]")
+        b.set_title("error against run time")
+        b.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--nx", type=int, nargs="+", default=[25])
+    ap.add_argument("--out", default=str(HERE.parents[1] / "out" / "dambreak"))
+    ap.add_argument("--report", default=str(HERE.parents[1] / "out" / "examples.json"))
+    ap.add_argument("--limiter", default=None)
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    kw = {"limiter": args.limiter} if args.limiter else {}
+    runs, checks = [], []
+    tol = REF["check"]["tolerance"]
+    for nx in args.nx:
+        r = simulate(nx, out, **kw)
+        r["err"] = front_error(r["T"], r["Z"])
+        runs.append(r)
+        checks.append(Check("dambreak", f"front error a/dx={nx}", r["err"], 0.0, tol, "max",
+                            r["wall"], r["natoms"], r["steps"]))
+        print(checks[-1].line(), flush=True)
+    if len(runs) > 1:
+        print("\n| a/dx | particles | steps | run time [s] | particle-steps/s | mean error T<=3 |")
+        print("|---|---|---|---|---|---|")
+        for r in runs:
+            print(f"| {r['nx']} | {r['natoms']} | {r['steps']} | {r['wall']:.1f} | "
+                  f"{r['natoms']*r['steps']/r['wall']:.3g} | {100*r['err']:.2f}% |")
+        (out / "convergence.json").write_text(json.dumps(
+            [{k: r[k] for k in ("nx", "natoms", "steps", "wall", "err")} for r in runs], indent=1))
+    plot(runs, out / ("dambreak_convergence.png" if len(runs) > 1 else "dambreak_front.png"))
+    print(f"plot: {out / ('dambreak_convergence.png' if len(runs) > 1 else 'dambreak_front.png')}")
+    if args.report:
+        write_report(checks, args.report)
+    return 0 if all(c.passed for c in checks) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,56 @@
+"""Open LAMMPS with the riemannsph plugin, check that it really loaded, run inputs.
+
+A failed ``plugin load`` is only a log line in LAMMPS; here it is an exception.
+The plugin is found from $RSPH_PLUGIN, else <repo>/build/riemannsphplugin.so.
+"""
+import os
+from pathlib import Path
+
+STYLES = (("atom", "rsph"), ("pair", "rsph"), ("fix", "rsph/integrate"),
+          ("fix", "rsph/shift"), ("compute", "rsph/atom"))
+
+
+def repo_root():
+    return Path(__file__).resolve().parents[2]
+
+
+def plugin_path():
+    p = os.environ.get("RSPH_PLUGIN") or str(repo_root() / "build" / "riemannsphplugin.so")
+    if not Path(p).is_file():
+        raise FileNotFoundError(f"riemannsph plugin not found at {p}: run 'make build' "
+                                "or set RSPH_PLUGIN")
+    return str(Path(p).resolve())
+
+
+def open_lammps(comm=None, screen=False, log=None, plugin=None):
+    """A lammps instance with the plugin loaded; raises if any style is missing."""
+    from lammps import lammps
+    args = ["-nocite", "-log", log or "none"]
+    if not screen:
+        args += ["-screen", "none"]
+    lmp = lammps(cmdargs=args, comm=comm) if comm is not None else lammps(cmdargs=args)
+    path = plugin or plugin_path()
+    lmp.command(f"plugin load {path}")
+    missing = [f"{c} {n}" for c, n in STYLES if not lmp.has_style(c, n)]
+    if missing:
+        lmp.close()
+        raise RuntimeError(f"plugin load {path} did not register {', '.join(missing)}: "
+                           "check the LAMMPS log for 'Open of file ... failed' and rebuild "
+                           "the plugin against this LAMMPS")
+    return lmp
+
+
+def run_input(path, variables=None, comm=None, screen=False, log=None):
+    """Run a LAMMPS input file (its own 'plugin load' line is satisfied by -var plugin)."""
+    lmp = open_lammps(comm=comm, screen=screen, log=log)
+    variables = dict(variables or {})
+    variables["plugin_loaded"] = 1    # the input's own 'plugin load' is skipped
+    for k, v in variables.items():
+        lmp.command(f'variable {k} index "{v}"')
+    cwd = os.getcwd()
+    try:
+        os.chdir(Path(path).resolve().parent)
+        lmp.file(str(Path(path).resolve()))
+    finally:
+        os.chdir(cwd)
+    return lmp

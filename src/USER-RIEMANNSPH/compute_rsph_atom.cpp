@@ -1,0 +1,64 @@
+/* ----------------------------------------------------------------------
+   riemannsph: compute rsph/atom (see compute_rsph_atom.h)
+------------------------------------------------------------------------- */
+
+#include "compute_rsph_atom.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_rsph_integrate.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "pair_rsph.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+ComputeRsphAtom::ComputeRsphAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), values(nullptr), pair(nullptr), fint(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "compute rsph/atom takes no arguments: compute ID group rsph/atom");
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+}
+
+ComputeRsphAtom::~ComputeRsphAtom()
+{
+  memory->destroy(values);
+}
+
+void ComputeRsphAtom::init()
+{
+  pair = dynamic_cast<PairRsph *>(force->pair_match("rsph", 1, 0));
+  if (!pair) error->all(FLERR, "compute rsph/atom requires pair_style rsph");
+  auto f = modify->get_fix_by_style("^rsph/integrate$");
+  if (f.size() != 1) error->all(FLERR, "compute rsph/atom requires fix rsph/integrate");
+  fint = dynamic_cast<FixRsphIntegrate *>(f[0]);
+}
+
+void ComputeRsphAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(values);
+    memory->create(values, nmax, 3, "rsph/atom:values");
+    array_atom = values;
+  }
+  const int *mask = atom->mask, *type = atom->type;
+  const double *rho = atom->rho;
+  for (int i = 0; i < atom->nlocal; i++) {
+    values[i][0] = values[i][1] = values[i][2] = 0.0;
+    if (!(mask[i] & groupbit) || fint->is_wall(type[i])) continue;
+    const auto &e = fint->eos(type[i]);
+    values[i][0] = e.pressure(rho[i]);
+    values[i][1] = pair->lambda ? pair->lambda[i] : 0.0;
+    values[i][2] = e.sound_speed(rho[i]);
+  }
+}
+
+double ComputeRsphAtom::memory_usage()
+{
+  return (double) nmax * 3 * sizeof(double);
+}

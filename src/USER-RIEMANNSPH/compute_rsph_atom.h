@@ -1,0 +1,38 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   riemannsph: compute rsph/atom
+   Per-atom array: 1 pressure p (EOS of rho; mirrored walls report 0),
+   2 lambda (smallest eigenvalue of the renormalisation matrix B, the
+   free-surface indicator), 3 sound speed c.
+------------------------------------------------------------------------- */
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(rsph/atom,ComputeRsphAtom);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_RSPH_ATOM_H
+#define LMP_COMPUTE_RSPH_ATOM_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+class ComputeRsphAtom : public Compute {
+ public:
+  ComputeRsphAtom(class LAMMPS *, int, char **);
+  ~ComputeRsphAtom() override;
+  void init() override;
+  void compute_peratom() override;
+  double memory_usage() override;
+
+ private:
+  int nmax;
+  double **values;
+  class PairRsph *pair;
+  class FixRsphIntegrate *fint;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
