@@ -40,9 +40,12 @@ def open_lammps(comm=None, screen=False, log=None, plugin=None):
     return lmp
 
 
-def run_input(path, variables=None, comm=None, screen=False, log=None):
-    """Run a LAMMPS input file (its own 'plugin load' line is satisfied by -var plugin)."""
+def run_input(path, variables=None, comm=None, screen=False, log=None, pre=()):
+    """Run a LAMMPS input file with index variables set; 'pre' commands run first
+    (e.g. 'newton off'). The input's own 'plugin load' is skipped."""
     lmp = open_lammps(comm=comm, screen=screen, log=log)
+    for c in pre:
+        lmp.command(c)
     variables = dict(variables or {})
     variables["plugin_loaded"] = 1    # the input's own 'plugin load' is skipped
     for k, v in variables.items():

@@ -164,7 +164,11 @@ void FixRsphIntegrate::setup(int /*vflag*/)
   double *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
   tagint badtag = 0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!integrated(i)) continue;
+    // walls get m = rho V too (unused, but consistent with data files)
+    if (!integrated(i)) {
+      if ((atom->mask[i] & groupbit) && m[i] <= 0.0) m[i] = rho[i] * vol[i];
+      continue;
+    }
     if (m[i] <= 0.0) {
       if (rho[i] <= 0.0 || vol[i] <= 0.0) {
         bad = 1;
