@@ -28,9 +28,10 @@ using namespace RiemannSPH;
 
 namespace {
 enum { COMM_NONE, COMM_PASS1, COMM_GRAD };
-// number of pass-1 sums: B (sym), grad C, sum drho g, sum dv (x) g
-constexpr int nacc_for(int d) { return d == 2 ? 3 + 2 + 2 + 4 : 6 + 3 + 3 + 9; }
-constexpr int ngrad_for(int d) { return d == 2 ? 2 + 4 : 3 + 9; }
+// number of pass-1 sums: B (sym), grad C, sum drho g, sum dv (x) g, wall part of grad C
+constexpr int nacc_for(int d) { return d == 2 ? 3 + 2 + 2 + 4 + 2 : 6 + 3 + 3 + 9 + 3; }
+// forwarded per atom: grad rho, grad v, unit wall normal
+constexpr int ngrad_for(int d) { return d == 2 ? 2 + 4 + 2 : 3 + 9 + 3; }
 // index of B_ab in the upper-triangle storage
 template <int DIM> constexpr int sym(int a, int b)
 {
@@ -256,7 +257,8 @@ template <int DIM> void PairRsph::dispatch()
    own velocity (so they add no velocity gradient). */
 template <int DIM, int NEWTON> void PairRsph::pass1()
 {
-  constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM;
+  constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM,
+                OW = NS + 2 * DIM + DIM * DIM;
   const double *const *x = atom->x;
   const double *const *v = atom->v;
   const double *rho = atom->rho, *vol = atom->vfrac;
@@ -312,8 +314,8 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
         for (int a = 0; a < DIM; a++) hyd += grav[a] * sg * d[a];
         drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
         for (int a = 0; a < DIM; a++) {
-          if (!wi) ai[OR + a] += drho * g[a] * Vj;
-          if (doj) aj[OR + a] += drho * g[a] * Vi;
+          if (!wi) ai[OR + a] += drho * g[a] * Vj, ai[OW + a] += g[a] * Vj;
+          if (doj) aj[OR + a] += drho * g[a] * Vi, aj[OW + a] -= g[a] * Vi;
         }
         continue;
       }
@@ -336,7 +338,8 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
 /* owned atoms: lambda, renormalised gradients, transport velocity v0 */
 template <int DIM> void PairRsph::finish_pass1()
 {
-  constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM;
+  constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM,
+                OW = NS + 2 * DIM + DIM * DIM, GW = DIM + DIM * DIM;
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
   double **v = atom->v, **vest = atom->vest;
@@ -374,6 +377,11 @@ template <int DIM> void PairRsph::finish_pass1()
         for (int c = 0; c < DIM; c++) s += ai[OV + a * DIM + c] * L[c * DIM + b];
         gi[DIM + a * DIM + b] = s;
       }
+    // wall normal (from the fluid into the wall): direction of the wall part of grad C
+    double wn = 0.0;
+    for (int a = 0; a < DIM; a++) wn += ai[OW + a] * ai[OW + a];
+    wn = wn > 0.0 ? 1.0 / sqrt(wn) : 0.0;
+    for (int a = 0; a < DIM; a++) gi[GW + a] = ai[OW + a] * wn;
     const double nn = sqrt(normal[i][0] * normal[i][0] + normal[i][1] * normal[i][1] +
                            normal[i][2] * normal[i][2]);
     if (nn > 0.0)
@@ -427,15 +435,16 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
       const bool doj = NEWTON || j < nlocal;
 
       if (wi || wj) {
-        // fluid particle k against wall particle w: mirror Riemann problem,
+        // fluid particle k against wall particle w: mirror Riemann problem
+        // along the wall normal n_k seen by k (so tangential motion is free),
         // interface moving with the wall: no mass and no convective flux.
         const int k = wi ? j : i, w = wi ? i : j;
-        const double sgn = wi ? -1.0 : 1.0;    // e and g as seen from k
+        const double sgn = wi ? -1.0 : 1.0;    // d and g as seen from k
+        const double *nk = grad[k] + DIM + DIM * DIM;
         double uk = 0.0, uw = 0.0, hyd = 0.0, div = 0.0;
         for (int a = 0; a < DIM; a++) {
-          const double ea = sgn * e[a];
-          uk += v[k][a] * ea;
-          uw += v[w][a] * ea;
+          uk += v[k][a] * nk[a];
+          uw += v[w][a] * nk[a];
           hyd += grav[a] * sgn * d[a];                 // g . (x_w - x_k)
           div += (v0[w][a] - v0[k][a]) * sgn * g[a];   // (v0_w - v0_k) . grad_k W
         }
