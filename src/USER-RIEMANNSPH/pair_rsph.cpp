@@ -51,7 +51,8 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   fint = nullptr;
   fshift = nullptr;
   nmax = 0;
-  pres = csnd = lambda = nullptr;
+  pres = csnd = icsq = lambda = nullptr;
+  kinvR = kcoef = nullptr;
   acc = grad = gradc = normal = nullptr;
   nacc = ngrad = 0;
   commstage = COMM_NONE;
@@ -68,9 +69,12 @@ PairRsph::~PairRsph()
     memory->destroy(cutsq);
     memory->destroy(cut);
     memory->destroy(dx);
+    memory->destroy(kinvR);
+    memory->destroy(kcoef);
   }
   memory->destroy(pres);
   memory->destroy(csnd);
+  memory->destroy(icsq);
   memory->destroy(lambda);
   memory->destroy(acc);
   memory->destroy(grad);
@@ -86,6 +90,8 @@ void PairRsph::allocate()
   memory->create(cutsq, n, n, "pair:cutsq");
   memory->create(cut, n, n, "pair:cut");
   memory->create(dx, n, n, "pair:dx");
+  memory->create(kinvR, n, n, "pair:kinvR");
+  memory->create(kcoef, n, n, "pair:kcoef");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) setflag[i][j] = 0, dx[i][j] = 0.0;
 }
@@ -179,6 +185,11 @@ double PairRsph::init_one(int i, int j)
   }
   dx[j][i] = dx[i][j];
   cut[i][j] = cut[j][i] = support * dx[i][j];
+  // Wendland C2 in the pair loops: |F| = kcoef (1 - r kinvR)^3
+  const double R = cut[i][j];
+  const double norm = (domain->dimension == 2) ? 7.0 / (M_PI * R * R) : 21.0 / (2.0 * M_PI * R * R * R);
+  kinvR[i][j] = kinvR[j][i] = 1.0 / R;
+  kcoef[i][j] = kcoef[j][i] = 20.0 * norm / (R * R);
   return cut[i][j];
 }
 
@@ -188,11 +199,13 @@ void PairRsph::grow()
   nmax = atom->nmax;
   memory->destroy(pres);
   memory->destroy(csnd);
+  memory->destroy(icsq);
   memory->destroy(lambda);
   memory->destroy(acc);
   memory->destroy(grad);
   memory->destroy(gradc);
   memory->destroy(normal);
+  memory->create(icsq, nmax, "pair:icsq");
   memory->create(pres, nmax, "pair:pres");
   memory->create(csnd, nmax, "pair:csnd");
   memory->create(lambda, nmax, "pair:lambda");
@@ -220,12 +233,13 @@ template <int DIM> void PairRsph::dispatch()
   for (int i = 0; i < nall; i++) {
     const int t = type[i];
     if (wall[t]) {
-      pres[i] = csnd[i] = 0.0;
+      pres[i] = csnd[i] = icsq[i] = 0.0;
       continue;
     }
     const StiffenedEOS &e = fint->eos(t);
     pres[i] = e.pressure(rho[i]);
     csnd[i] = e.sound_speed(rho[i]);
+    icsq[i] = 1.0 / (csnd[i] * csnd[i]);
   }
 
   const int nn = force->newton_pair ? nall : atom->nlocal;
@@ -254,11 +268,12 @@ template <int DIM> void PairRsph::dispatch()
    grad C_i = sum g V_j; sum (rho_j - rho_i) g V_j; sum (v_j - v_i) (x) g V_j.
    Walls complete B and grad C (the kernel support); in the gradients they
    carry the hydrostatic continuation of the fluid density and the fluid's
-   own velocity (so they add no velocity gradient). */
+   own velocity (so they add no velocity gradient). The sums of i live in
+   registers for the whole j loop; only j's are scattered. */
 template <int DIM, int NEWTON> void PairRsph::pass1()
 {
   constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM,
-                OW = NS + 2 * DIM + DIM * DIM;
+                OW = NS + 2 * DIM + DIM * DIM, NA = OW + DIM;
   const double *const *x = atom->x;
   const double *const *v = atom->v;
   const double *rho = atom->rho, *vol = atom->vfrac;
@@ -274,63 +289,80 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
     const int itype = type[i];
     const int wi = wall[itype];
     const double Vi = vol[i], rhoi = rho[i];
-    double *ai = acc[i];
+    const double xi[3] = {x[i][0], x[i][1], x[i][2]};
+    const double vi[3] = {v[i][0], v[i][1], v[i][2]};
+    const double *cutsqi = cutsq[itype], *kinvRi = kinvR[itype], *kcoefi = kcoef[itype];
+    double ai[NA];
+    for (int k = 0; k < NA; k++) ai[k] = 0.0;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       const int wj = wall[jtype];
-      if (wi && wj) continue;
       double d[3];
-      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - x[i][a];
+      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - xi[a];
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const double r = sqrt(rsq);
-      const double Fm = -wendland_f<DIM>(r, cut[itype][jtype]);    // |F| > 0
+      if (rsq >= cutsqi[jtype] || (wi && wj)) continue;
+      const double s1 = 1.0 - sqrt(rsq) * kinvRi[jtype];
+      const double Fm = kcoefi[jtype] * s1 * s1 * s1;    // |W'(r)/r| > 0
       const double Vj = vol[j];
       const bool doj = !wj && (NEWTON || j < nlocal);
       double *aj = acc[j];
       double g[3];
       for (int a = 0; a < DIM; a++) g[a] = Fm * d[a];
-      for (int a = 0; a < DIM; a++)
-        for (int b = a; b < DIM; b++) {
-          const double t = d[a] * g[b];
-          if (!wi) ai[sym<DIM>(a, b)] += t * Vj;
-          if (doj) aj[sym<DIM>(a, b)] += t * Vi;
-        }
-      for (int a = 0; a < DIM; a++) {
-        if (!wi) ai[OC + a] += g[a] * Vj;
-        if (doj) aj[OC + a] -= g[a] * Vi;
-      }
-      double drho;
+      double dri = 0.0, drj = 0.0;    // density differences weighted for i and j
       if (wi || wj) {
-        // wall: hydrostatic continuation of the fluid density (as in pass 2),
-        // zero velocity difference
+        // wall: hydrostatic continuation of the fluid density (as in pass 2)
         const int k = wi ? j : i;
         const double sg = wi ? -1.0 : 1.0;
         double hyd = 0.0;
         for (int a = 0; a < DIM; a++) hyd += grav[a] * sg * d[a];
-        drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
+        const double drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
+        dri = drho * Vj;
+        drj = drho * Vi;
+      } else {
+        const double drho = rho[j] - rhoi;
+        dri = drho * Vj;
+        drj = drho * Vi;
+      }
+      if (!wi) {
+        for (int a = 0; a < DIM; a++)
+          for (int b = a; b < DIM; b++) ai[sym<DIM>(a, b)] += d[a] * g[b] * Vj;
         for (int a = 0; a < DIM; a++) {
-          if (!wi) ai[OR + a] += drho * g[a] * Vj, ai[OW + a] += g[a] * Vj;
-          if (doj) aj[OR + a] += drho * g[a] * Vi, aj[OW + a] -= g[a] * Vi;
+          ai[OC + a] += g[a] * Vj;
+          ai[OR + a] += dri * g[a];
         }
-        continue;
-      }
-      drho = rho[j] - rhoi;
-      for (int a = 0; a < DIM; a++) {
-        ai[OR + a] += drho * g[a] * Vj;
-        if (doj) aj[OR + a] += drho * g[a] * Vi;
-      }
-      for (int a = 0; a < DIM; a++) {
-        const double dva = v[j][a] - v[i][a];
-        for (int b = 0; b < DIM; b++) {
-          ai[OV + a * DIM + b] += dva * g[b] * Vj;
-          if (doj) aj[OV + a * DIM + b] += dva * g[b] * Vi;
+        if (wj) {
+          for (int a = 0; a < DIM; a++) ai[OW + a] += g[a] * Vj;
+        } else {
+          for (int a = 0; a < DIM; a++) {
+            const double dva = (v[j][a] - vi[a]) * Vj;
+            for (int b = 0; b < DIM; b++) ai[OV + a * DIM + b] += dva * g[b];
+          }
         }
       }
+      if (doj) {
+        for (int a = 0; a < DIM; a++)
+          for (int b = a; b < DIM; b++) aj[sym<DIM>(a, b)] += d[a] * g[b] * Vi;
+        for (int a = 0; a < DIM; a++) {
+          aj[OC + a] -= g[a] * Vi;
+          aj[OR + a] += drj * g[a];
+        }
+        if (wi) {
+          for (int a = 0; a < DIM; a++) aj[OW + a] -= g[a] * Vi;
+        } else {
+          for (int a = 0; a < DIM; a++) {
+            const double dva = (v[j][a] - vi[a]) * Vi;
+            for (int b = 0; b < DIM; b++) aj[OV + a * DIM + b] += dva * g[b];
+          }
+        }
+      }
+    }
+    if (!wi) {
+      double *acci = acc[i];
+      for (int k = 0; k < NA; k++) acci[k] += ai[k];
     }
   }
 }
@@ -406,32 +438,36 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
   int **firstneigh = list->firstneigh;
   const double *grav = fint->gravity;
   const Limiter lim = static_cast<Limiter>(LIM);
+  constexpr int GW = DIM + DIM * DIM;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     const int wi = wall[itype];
+    const double xi[3] = {x[i][0], x[i][1], x[i][2]};
+    const double vi[3] = {v[i][0], v[i][1], v[i][2]};
+    const double v0i[3] = {v0[i][0], v0[i][1], v0[i][2]};
+    const double rhoi = rho[i], Vi = vol[i], pi = pres[i], ci = csnd[i];
+    const double *gi = grad[i];
+    const double *cutsqi = cutsq[itype], *kinvRi = kinvR[itype], *kcoefi = kcoef[itype];
+    double fi[3] = {0.0, 0.0, 0.0}, dmi = 0.0, dvi = 0.0;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       const int wj = wall[jtype];
-      if (wi && wj) continue;
       double d[3];
-      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - x[i][a];
+      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - xi[a];
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
-      if (rsq >= cutsq[itype][jtype]) continue;
+      if (rsq >= cutsqi[jtype] || (wi && wj)) continue;
       const double r = sqrt(rsq);
-      const double Fm = -wendland_f<DIM>(r, cut[itype][jtype]);
-      const double ir = 1.0 / r;
-      double e[3], g[3];
-      for (int a = 0; a < DIM; a++) {
-        e[a] = d[a] * ir;
-        g[a] = Fm * d[a];    // grad_i W_ij
-      }
-      const double ViVj = vol[i] * vol[j];
+      const double s1 = 1.0 - r * kinvRi[jtype];
+      const double Fm = kcoefi[jtype] * s1 * s1 * s1;
+      double g[3];
+      for (int a = 0; a < DIM; a++) g[a] = Fm * d[a];    // grad_i W_ij
+      const double ViVj = Vi * vol[j];
       const bool doj = NEWTON || j < nlocal;
 
       if (wi || wj) {
@@ -440,7 +476,7 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
         // interface moving with the wall: no mass and no convective flux.
         const int k = wi ? j : i, w = wi ? i : j;
         const double sgn = wi ? -1.0 : 1.0;    // d and g as seen from k
-        const double *nk = grad[k] + DIM + DIM * DIM;
+        const double *nk = grad[k] + GW;
         double uk = 0.0, uw = 0.0, hyd = 0.0, div = 0.0;
         for (int a = 0; a < DIM; a++) {
           uk += v[k][a] * nk[a];
@@ -453,28 +489,38 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
         const double pR = pres[k] + rk * hyd;
         const double rR = rk + rk * hyd / (ck * ck);
         const double uR = 2.0 * uw - uk;
-        const StarState s = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
+        const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
         // d(mv)_k/dt = -2 V_k V_w p* grad_k W; the wall takes the reaction
-        const double fp = 2.0 * ViVj * s.p;
-        for (int a = 0; a < DIM; a++) {
-          const double fa = fp * sgn * g[a];
-          if (k < nlocal || NEWTON) f[k][a] -= fa;
-          if (w < nlocal || NEWTON) f[w][a] += fa;
+        const double fp = 2.0 * ViVj * st.p * sgn;
+        if (wi) {    // i is the wall, j = k the fluid
+          for (int a = 0; a < DIM; a++) fi[a] += fp * g[a];
+          if (doj) {
+            for (int a = 0; a < DIM; a++) f[j][a] -= fp * g[a];
+            dvol[j] += ViVj * div;
+          }
+        } else {     // i = k the fluid, j the wall
+          for (int a = 0; a < DIM; a++) fi[a] -= fp * g[a];
+          dvi += ViVj * div;
+          if (doj)
+            for (int a = 0; a < DIM; a++) f[j][a] += fp * g[a];
         }
-        if (k < nlocal || NEWTON) dvol[k] += ViVj * div;
         continue;
       }
 
+      const double ir = 1.0 / r;
+      double e[3];
+      for (int a = 0; a < DIM; a++) e[a] = d[a] * ir;
       // MUSCL reconstruction of rho and v to the midpoint
-      const double *gi = grad[i], *gj = grad[j];
+      const double *gj = grad[j];
       double sri = 0.0, srj = 0.0;
       for (int a = 0; a < DIM; a++) {
         sri += gi[a] * d[a];
         srj += gj[a] * d[a];
       }
-      const double drho = rho[j] - rho[i];
-      const double rhoL = rho[i] + 0.5 * limit(lim, sri, drho);
-      const double rhoR = rho[j] - 0.5 * limit(lim, srj, drho);
+      const double rhoj = rho[j];
+      const double drho = rhoj - rhoi;
+      const double dL = 0.5 * limit(lim, sri, drho), dR = 0.5 * limit(lim, srj, drho);
+      const double rhoL = rhoi + dL, rhoR = rhoj - dR;
       double vL[3], vR[3];
       double uL = 0.0, uR = 0.0;
       for (int a = 0; a < DIM; a++) {
@@ -483,42 +529,42 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
           svi += gi[DIM + a * DIM + b] * d[b];
           svj += gj[DIM + a * DIM + b] * d[b];
         }
-        const double dva = v[j][a] - v[i][a];
-        vL[a] = v[i][a] + 0.5 * limit(lim, svi, dva);
+        const double dva = v[j][a] - vi[a];
+        vL[a] = vi[a] + 0.5 * limit(lim, svi, dva);
         vR[a] = v[j][a] - 0.5 * limit(lim, svj, dva);
         uL += vL[a] * e[a];
         uR += vR[a] * e[a];
       }
-      const double ci = csnd[i], cj = csnd[j];
+      const double cj = csnd[j];
       // linearised EOS at the reconstructed density (no pow in the pair loop)
-      const double pL = pres[i] + ci * ci * (rhoL - rho[i]);
-      const double pR = pres[j] + cj * cj * (rhoR - rho[j]);
-      const StarState s = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj);
-      const double cm = 0.5 * (ci + cj);
-      const double rhoE = 0.5 * (rhoL + rhoR) + (s.p - 0.5 * (pL + pR)) / (cm * cm);
+      const double pL = pi + ci * ci * dL;
+      const double pR = pres[j] - cj * cj * dR;
+      const StarState st = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj);
+      const double icm2 = 0.5 * (icsq[i] + icsq[j]);
+      const double rhoE = 0.5 * (rhoL + rhoR) + (st.p - 0.5 * (pL + pR)) * icm2;
       // v_E: mean tangential velocity, Riemann normal velocity
       double vE[3], flux = 0.0, div = 0.0;
-      const double du = s.u - 0.5 * (uL + uR);
+      const double du = st.u - 0.5 * (uL + uR);
       for (int a = 0; a < DIM; a++) {
         vE[a] = 0.5 * (vL[a] + vR[a]) + du * e[a];
-        const double w0 = 0.5 * (v0[i][a] + v0[j][a]);
+        const double w0 = 0.5 * (v0i[a] + v0[j][a]);
         flux += (vE[a] - w0) * g[a];
-        div += (v0[j][a] - v0[i][a]) * g[a];
+        div += (v0[j][a] - v0i[a]) * g[a];
       }
       const double mflux = 2.0 * ViVj * rhoE * flux;    // mass leaving i through the interface
-      const double fp = 2.0 * ViVj * s.p;
-      dm[i] -= mflux;
-      dvol[i] += ViVj * div;
+      const double fp = 2.0 * ViVj * st.p;
+      dmi -= mflux;
+      dvi += ViVj * div;
+      for (int a = 0; a < DIM; a++) fi[a] -= mflux * vE[a] + fp * g[a];
       if (doj) {
         dm[j] += mflux;
         dvol[j] += ViVj * div;
-      }
-      for (int a = 0; a < DIM; a++) {
-        const double fa = mflux * vE[a] + fp * g[a];
-        f[i][a] -= fa;
-        if (doj) f[j][a] += fa;
+        for (int a = 0; a < DIM; a++) f[j][a] += mflux * vE[a] + fp * g[a];
       }
     }
+    for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
+    dm[i] += dmi;
+    dvol[i] += dvi;
   }
 }
 

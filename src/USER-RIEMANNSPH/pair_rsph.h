@@ -55,7 +55,8 @@ class PairRsph : public Pair {
   class FixRsphIntegrate *fint;
   class FixRsphShift *fshift;
   int nmax;
-  double *pres, *csnd;    // pressure and sound speed, owned + ghost
+  double *pres, *csnd, *icsq;    // pressure, sound speed, 1/c^2: owned + ghost
+  double **kinvR, **kcoef;       // kernel constants per type pair
   double **acc;           // pass-1 sums, reverse-communicated
   double **grad;          // grad rho (d) then grad v (d*d, row a = component of v)
   int nacc, ngrad, commstage;

@@ -21,7 +21,12 @@ def run_lmp(nprocs, out, extra=()):
            "-var", "nx", "25", "-var", "nrun", "500", "-var", "out", str(out), *extra]
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
-    subprocess.run(cmd, check=True, cwd=DAMBREAK.parent, timeout=600)
+    # this pytest process may be an MPI singleton already: do not leak its
+    # Open MPI / PMIx variables into the child mpirun
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("PMIX_", "OPAL_", "OMPI_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+    r = subprocess.run(cmd, cwd=DAMBREAK.parent, timeout=600, env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return read_dump(out / "final_25.dump")
 
 
