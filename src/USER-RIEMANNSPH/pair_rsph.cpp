@@ -521,20 +521,23 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
       const double drho = rhoj - rhoi;
       const double dL = 0.5 * limit(lim, sri, drho), dR = 0.5 * limit(lim, srj, drho);
       const double rhoL = rhoi + dL, rhoR = rhoj - dR;
-      double vL[3], vR[3];
-      double uL = 0.0, uR = 0.0;
+      // normal velocity reconstructed with the limiter; the tangential part of
+      // v_E is the pair mean (centred, second order at the midpoint)
+      double sui = 0.0, suj = 0.0, ui = 0.0, uj = 0.0;
       for (int a = 0; a < DIM; a++) {
         double svi = 0.0, svj = 0.0;
         for (int b = 0; b < DIM; b++) {
           svi += gi[DIM + a * DIM + b] * d[b];
           svj += gj[DIM + a * DIM + b] * d[b];
         }
-        const double dva = v[j][a] - vi[a];
-        vL[a] = vi[a] + 0.5 * limit(lim, svi, dva);
-        vR[a] = v[j][a] - 0.5 * limit(lim, svj, dva);
-        uL += vL[a] * e[a];
-        uR += vR[a] * e[a];
+        sui += svi * e[a];
+        suj += svj * e[a];
+        ui += vi[a] * e[a];
+        uj += v[j][a] * e[a];
       }
+      const double duij = uj - ui;
+      const double uL = ui + 0.5 * limit(lim, sui, duij);
+      const double uR = uj - 0.5 * limit(lim, suj, duij);
       const double cj = csnd[j];
       // linearised EOS at the reconstructed density (no pow in the pair loop)
       const double pL = pi + ci * ci * dL;
@@ -544,9 +547,9 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
       const double rhoE = 0.5 * (rhoL + rhoR) + (st.p - 0.5 * (pL + pR)) * icm2;
       // v_E: mean tangential velocity, Riemann normal velocity
       double vE[3], flux = 0.0, div = 0.0;
-      const double du = st.u - 0.5 * (uL + uR);
+      const double du = st.u - 0.5 * (ui + uj);
       for (int a = 0; a < DIM; a++) {
-        vE[a] = 0.5 * (vL[a] + vR[a]) + du * e[a];
+        vE[a] = 0.5 * (vi[a] + v[j][a]) + du * e[a];
         const double w0 = 0.5 * (v0i[a] + v0[j][a]);
         flux += (vE[a] - w0) * g[a];
         div += (v0[j][a] - v0i[a]) * g[a];

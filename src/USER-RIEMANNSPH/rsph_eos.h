@@ -14,10 +14,16 @@ struct StiffenedEOS {
 
   double pressure(double rho) const
   {
-    return c0 * c0 * rho0 / gamma * (std::pow(rho / rho0, gamma) - 1.0) + p0;
+    const double r = rho / rho0;
+    const double rg = (gamma == 7.0) ? r * r * r * r * r * r * r : std::pow(r, gamma);
+    return c0 * c0 * rho0 / gamma * (rg - 1.0) + p0;
   }
   // c^2 = dp/drho = c0^2 (rho/rho0)^(gamma-1)
-  double sound_speed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
+  double sound_speed(double rho) const
+  {
+    const double r = rho / rho0;
+    return c0 * ((gamma == 7.0) ? r * r * r : std::pow(r, 0.5 * (gamma - 1.0)));
+  }
   // inverse of pressure(); returns 0 below the cavitation limit p <= p0 - rho0 c0^2/gamma
   double density(double p) const
   {

@@ -9,6 +9,7 @@
 #define RSPH_LIMITER_H
 
 #include <cmath>
+#include <algorithm>
 
 namespace RiemannSPH {
 
@@ -18,7 +19,8 @@ enum class Limiter { NONE = 0, MINMOD = 1, VANLEER = 2, FIRSTORDER = 3 };
 inline double minmod(double a, double b)
 {
   const double s = 0.5 * (std::copysign(1.0, a) + std::copysign(1.0, b));
-  return s * std::fmin(std::fabs(a), std::fabs(b));
+  const double fa = std::fabs(a), fb = std::fabs(b);
+  return s * (fa < fb ? fa : fb);    // not std::fmin: it is a libm call, this is one minsd
 }
 
 // van Leer (harmonic mean): 2ab/(a+b) when ab > 0, else 0.
