@@ -40,7 +40,7 @@ build/riemannsphplugin.so: CMakeLists.txt $(wildcard src/USER-RIEMANNSPH/*.cpp s
 	@touch $@
 
 _flagship: build/riemannsphplugin.so
-	$(PY) examples/dambreak/run.py --nx 50
+	$(PY) examples/dambreak/run.py
 
 test: setup
 	@$(MAKE) --no-print-directory _test

@@ -22,6 +22,9 @@ class Check:
     passed: bool = field(default=False)
 
     def __post_init__(self):
+        self.value = float(self.value) if self.value is not None else float("nan")
+        self.reference, self.tolerance = float(self.reference), float(self.tolerance)
+        self.wall_s, self.particles, self.steps = float(self.wall_s), int(self.particles), int(self.steps)
         v, r, t = self.value, self.reference, self.tolerance
         if v is None or (isinstance(v, float) and not math.isfinite(v)):
             self.passed = False
@@ -31,6 +34,7 @@ class Check:
             self.passed = abs(v - r) <= t * abs(r)
         else:
             self.passed = abs(v - r) <= t
+        self.passed = bool(self.passed)
 
     def line(self):
         tol = {"max": f"<= {self.tolerance:.4g}", "rel": f"within {100*self.tolerance:.3g}% of {self.reference:.6g}",
@@ -59,6 +63,6 @@ def write_report(checks, path):
                    if c["example"] not in {k.example for k in checks}]
         except (ValueError, KeyError):
             old = []
-    rows = old + [asdict(c) for c in checks]
+    rows = old + [{("pass" if k == "passed" else k): v for k, v in asdict(c).items()} for c in checks]
     path.write_text(json.dumps({"checks": rows}, indent=1))
     return rows

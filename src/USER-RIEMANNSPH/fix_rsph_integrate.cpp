@@ -26,7 +26,7 @@ using RiemannSPH::StiffenedEOS;
 /* fix ID group rsph/integrate eos I rho0 c0 gamma p0 [eos ...] [wall I]
        [gravity gx gy gz] [scheme rk4|rk2|euler] [cfl C] [dt adaptive|fixed] [dtmax T] */
 FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(RK4), cfl(0.375), adaptive(1), dtmax(0.0),
+    Fix(lmp, narg, arg), scheme(RK2), cfl(0.375), adaptive(1), dtmax(0.0),
     nmax(0), x0(nullptr), vol0(nullptr), m0(nullptr), mom0(nullptr), kx(nullptr),
     kvol(nullptr), km(nullptr), kmom(nullptr), last_dt_limit(0.0)
 {

@@ -1,0 +1,41 @@
+"""Run every example at its CI size: one line per check, out/examples.json.
+
+    python scripts/run_examples.py [name ...]
+"""
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+REPORT = ROOT / "out" / "examples.json"
+EXAMPLES = {                       # name: arguments of its run.py at CI size
+    "hydrostatic": [],
+    "dambreak": ["--nx", "25", "50"],
+    "dambreak3d": [],
+}
+
+
+def load(name):
+    spec = importlib.util.spec_from_file_location(f"example_{name}", ROOT / "examples" / name / "run.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def main(argv):
+    names = argv or list(EXAMPLES)
+    if REPORT.exists() and not argv:
+        REPORT.unlink()
+    status = 0
+    for name in names:
+        print(f"== {name}", flush=True)
+        status |= load(name).main(EXAMPLES[name] + ["--report", str(REPORT)])
+    rows = json.loads(REPORT.read_text())["checks"]
+    npass = sum(r["pass"] for r in rows)
+    print(f"\n{npass} passed, {len(rows) - npass} failed  (written {REPORT})")
+    return 1 if status or npass != len(rows) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
