@@ -31,6 +31,8 @@ function(rsph_plugin name)
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   # atom_style rsph lives in atom->avec_map past plugin_clear(): never unload
   target_link_options(${name} PRIVATE "LINKER:-z,nodelete")
+  # sqrt without the errno branch (nothing here reads errno)
+  target_compile_options(${name} PRIVATE -fno-math-errno)
   if(RSPH_NATIVE)
     target_compile_options(${name} PRIVATE -march=native)
   endif()

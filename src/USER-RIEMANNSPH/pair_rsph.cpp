@@ -30,8 +30,9 @@ namespace {
 enum { COMM_NONE, COMM_PASS1, COMM_GRAD };
 // number of pass-1 sums: B (sym), grad C, sum drho g, sum dv (x) g, wall part of grad C
 constexpr int nacc_for(int d) { return d == 2 ? 3 + 2 + 2 + 4 + 2 : 6 + 3 + 3 + 9 + 3; }
-// forwarded per atom: grad rho, grad v, unit wall normal
-constexpr int ngrad_for(int d) { return d == 2 ? 2 + 4 + 2 : 3 + 9 + 3; }
+// forwarded per atom: grad rho, symmetric part of grad v (only d.grad v.d is
+// needed for the normal-velocity reconstruction), unit wall normal
+constexpr int ngrad_for(int d) { return d == 2 ? 2 + 3 + 2 : 3 + 6 + 3; }
 // index of B_ab in the upper-triangle storage
 template <int DIM> constexpr int sym(int a, int b)
 {
@@ -371,7 +372,7 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
 template <int DIM> void PairRsph::finish_pass1()
 {
   constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM,
-                OW = NS + 2 * DIM + DIM * DIM, GW = DIM + DIM * DIM;
+                OW = NS + 2 * DIM + DIM * DIM, GW = DIM + NS;
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
   double **v = atom->v, **vest = atom->vest;
@@ -403,12 +404,15 @@ template <int DIM> void PairRsph::finish_pass1()
       gi[a] = s;
       normal[i][a] = n;
     }
+    double G[9];    // grad v, G_ab = d v_a / d x_b
     for (int a = 0; a < DIM; a++)
       for (int b = 0; b < DIM; b++) {
         double s = 0.0;
         for (int c = 0; c < DIM; c++) s += ai[OV + a * DIM + c] * L[c * DIM + b];
-        gi[DIM + a * DIM + b] = s;
+        G[a * DIM + b] = s;
       }
+    for (int a = 0; a < DIM; a++)
+      for (int b = a; b < DIM; b++) gi[DIM + sym<DIM>(a, b)] = 0.5 * (G[a * DIM + b] + G[b * DIM + a]);
     // wall normal (from the fluid into the wall): direction of the wall part of grad C
     double wn = 0.0;
     for (int a = 0; a < DIM; a++) wn += ai[OW + a] * ai[OW + a];
@@ -438,7 +442,7 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
   int **firstneigh = list->firstneigh;
   const double *grav = fint->gravity;
   const Limiter lim = static_cast<Limiter>(LIM);
-  constexpr int GW = DIM + DIM * DIM;
+  constexpr int NS = Sym<DIM>::N, GW = DIM + NS;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -523,15 +527,18 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
       const double rhoL = rhoi + dL, rhoR = rhoj - dR;
       // normal velocity reconstructed with the limiter; the tangential part of
       // v_E is the pair mean (centred, second order at the midpoint)
+      // e.(grad v d) = d.S d / r with S the symmetric part of grad v
+      double dd[6];
+      for (int a = 0; a < DIM; a++)
+        for (int b = a; b < DIM; b++) dd[sym<DIM>(a, b)] = (a == b ? 1.0 : 2.0) * d[a] * d[b];
       double sui = 0.0, suj = 0.0, ui = 0.0, uj = 0.0;
+      for (int k = 0; k < NS; k++) {
+        sui += gi[DIM + k] * dd[k];
+        suj += gj[DIM + k] * dd[k];
+      }
+      sui *= ir;
+      suj *= ir;
       for (int a = 0; a < DIM; a++) {
-        double svi = 0.0, svj = 0.0;
-        for (int b = 0; b < DIM; b++) {
-          svi += gi[DIM + a * DIM + b] * d[b];
-          svj += gj[DIM + a * DIM + b] * d[b];
-        }
-        sui += svi * e[a];
-        suj += svj * e[a];
         ui += vi[a] * e[a];
         uj += v[j][a] * e[a];
       }
