@@ -35,7 +35,9 @@ def reference_points(tmax=TMAX):
 def simulate(nx, out, tend=TMAX, **kw):
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    lmp = run_input(HERE / "in.dambreak", {"nx": nx, "tend": tend, "out": out, **kw})
+    log = out / f"log_{nx}.lammps"
+    print(f"      running 2D dam break a/dx = {nx} (progress: tail -f {log})", flush=True)
+    lmp = run_input(HERE / "in.dambreak", {"nx": nx, "tend": tend, "out": out, **kw}, log=str(log))
     wall = time.perf_counter() - t0
     natoms, steps = lmp.get_natoms(), lmp.extract_global("ntimestep")
     mass = lmp.extract_fix("int", 0, 1, 0)

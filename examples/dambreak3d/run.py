@@ -19,7 +19,9 @@ import run as dambreak2d  # noqa: E402
 def simulate3d(nx, out, tend=3.0):
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    lmp = run_input(HERE / "in.dambreak3d", {"nx": nx, "tend": tend, "out": out})
+    log = out / f"log3d_{nx}.lammps"
+    print(f"      running 3D dam break a/dx = {nx} (progress: tail -f {log})", flush=True)
+    lmp = run_input(HERE / "in.dambreak3d", {"nx": nx, "tend": tend, "out": out}, log=str(log))
     wall = time.perf_counter() - t0
     natoms, steps = lmp.get_natoms(), lmp.extract_global("ntimestep")
     tfinal = lmp.extract_variable("T")

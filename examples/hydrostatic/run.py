@@ -27,7 +27,9 @@ def main(argv=None):
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    lmp = run_input(HERE / "in.hydrostatic", {"nx": a.nx, "tend": a.tend, "out": out})
+    log = out / "log.lammps"
+    print(f"      running hydrostatic tank H/dx = {a.nx} (progress: tail -f {log})", flush=True)
+    lmp = run_input(HERE / "in.hydrostatic", {"nx": a.nx, "tend": a.tend, "out": out}, log=str(log))
     wall = time.perf_counter() - t0
     natoms, steps = lmp.get_natoms(), lmp.extract_global("ntimestep")
     lmp.close()

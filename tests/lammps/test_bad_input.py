@@ -107,3 +107,19 @@ def test_plugin_that_loads_nothing_raises(tmp_path):
 def test_periodic_helper_runs(lmp):
     periodic_box(lmp, n=4)
     lmp.command("run 2")
+
+
+def test_autoload_through_lammps_plugin_path(tmp_path):
+    import os
+    import subprocess
+    inp = tmp_path / "in.auto"
+    inp.write_text(SETUP + "pair_style rsph\npair_coeff * * 0.01\n"
+                   "fix int all rsph/integrate eos 1 1000 20 7 0\nrun 5\n")
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("PMIX_", "OPAL_", "OMPI_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+    env["LAMMPS_PLUGIN_PATH"] = str(ROOT / "build")
+    r = subprocess.run([os.environ.get("RSPH_LMP", "lmp"), "-in", str(inp), "-log", "none"],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 0, r.stdout[-2000:]
+    assert "Loaded 1 plugins from" in r.stdout
+    assert "Loop time" in r.stdout

@@ -50,8 +50,16 @@ run 0
     ahead = water & (x > front + 0.1)
     p_hammer = 1000 * c0 * U
     assert behind.sum() > 100
-    # acoustic theory; the convex EOS adds about (gamma+1)/4 U/c0 = 2% at U/c0 = 0.01
-    assert abs(p[behind].mean() / p_hammer - 1) < 0.05, p[behind].mean() / p_hammer
+    # exact piston shock of the stiffened EOS: u = sqrt((p - p0)(rho - rho0)/(rho rho0)) = U
+    eos = lambda r: 1000 * c0**2 / 7 * ((r / 1000) ** 7 - 1)  # noqa: E731
+    lo, hi = 1000.0, 1100.0
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if np.sqrt(eos(mid) * (mid - 1000) / (mid * 1000)) < U else (lo, mid)
+    p_exact = eos(lo)
+    assert 1.015 < p_exact / p_hammer < 1.025        # (gamma+1)/4 U/c0 = 2% above acoustics
+    assert abs(p[behind].mean() / p_exact - 1) < 0.005, p[behind].mean() / p_exact
+    assert p[behind].std() < 0.01 * p_exact
     assert abs(v[behind].mean() / U - 1) < 0.03
     assert np.abs(p[ahead]).max() < 0.05 * p_hammer     # still water ahead of the front
     assert x[water].min() > xp                         # nothing through the moving wall
