@@ -87,7 +87,13 @@ def run(script, nprocs):
         return parse_log(log.read_text())
 
 
-def case(dim, n, steps, nprocs, scheme):
+def best(script, nprocs, repeat):
+    """Fastest of 'repeat' runs: the machine is shared, noise only ever slows a run down."""
+    runs = [run(script, nprocs) for _ in range(repeat)]
+    return min(runs, key=lambda r: r["loop"])
+
+
+def case(dim, n, steps, nprocs, scheme, repeat):
     dx = 0.01
     support = 4.0 if dim == 2 else 3.0
     cut = support * dx
@@ -97,8 +103,8 @@ def case(dim, n, steps, nprocs, scheme):
              skin=0.3 * dx, steps=steps, plugin=PLUGIN, vol=dx ** dim, support=support, c0=c0,
              cut=cut, mass=1000 * dx ** dim, dt=0.375 * cut / c0 / 2,
              scheme=f"scheme {scheme}" if scheme else "")
-    r = run(RSPH.format(massline="", **p), nprocs)
-    t = run(TAIT.format(massline=f"mass 1 {p['mass']}", **p), nprocs)
+    r = best(RSPH.format(massline="", **p), nprocs, repeat)
+    t = best(TAIT.format(massline=f"mass 1 {p['mass']}", **p), nprocs, repeat)
     evals = {"rk4": 4, "rk2": 2, "euler": 1}[scheme or "rk4"]
     out = {}
     for name, res, ne in (("rsph", r, evals), ("taitwater", t, 1)):
@@ -124,14 +130,15 @@ def main(argv=None):
     ap.add_argument("--n3d", type=int, default=26)
     ap.add_argument("--steps2d", type=int, default=100)
     ap.add_argument("--steps3d", type=int, default=30)
-    ap.add_argument("--scheme", default="rk4")
+    ap.add_argument("--scheme", default="rk2")
+    ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--out", default=str(ROOT / "out" / "bench.json"))
     a = ap.parse_args(argv)
     res = {"nprocs": a.np, "scheme": a.scheme,
-           "2d": case(2, a.n2d, a.steps2d, a.np, a.scheme),
-           "3d": case(3, a.n3d, a.steps3d, a.np, a.scheme)}
+           "2d": case(2, a.n2d, a.steps2d, a.np, a.scheme, a.repeat),
+           "3d": case(3, a.n3d, a.steps3d, a.np, a.scheme, a.repeat)}
     print(f"pair rsph (scheme {a.scheme}, shifting on) against pair sph/taitwater + fix sph, "
-          f"{a.np} rank(s), same particles and cutoff")
+          f"{a.np} rank(s), same particles and cutoff, best of {a.repeat} runs each")
     print("| case | style | particles | neighbours/particle | particle-steps/s | force evals/s (particles) |"
           " pair interactions/s | bytes/particle | Pair share |")
     print("|---|---|---|---|---|---|---|---|---|")

@@ -284,8 +284,17 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   const double *grav = fint->gravity;
+  // pass 1 also writes the compact list of the pairs inside the cutoff, so that
+  // pass 2 does not test (and mispredict) the skin pairs again
+  size_t total = 0;
+  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
+  if (cjlist.size() < total) cjlist.resize(total + total / 8 + 16);
+  cjstart.resize(inum + 1);
+  int *cj = cjlist.data();
+  int nc = 0;
 
   for (int ii = 0; ii < inum; ii++) {
+    cjstart[ii] = nc;
     const int i = ilist[ii];
     const int itype = type[i];
     const int wi = wall[itype];
@@ -306,57 +315,59 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
       if (rsq >= cutsqi[jtype] || (wi && wj)) continue;
+      cj[nc++] = j;
       const double s1 = 1.0 - sqrt(rsq) * kinvRi[jtype];
       const double Fm = kcoefi[jtype] * s1 * s1 * s1;    // |W'(r)/r| > 0
       const double Vj = vol[j];
       const bool doj = !wj && (NEWTON || j < nlocal);
-      double *aj = acc[j];
-      double g[3];
-      for (int a = 0; a < DIM; a++) g[a] = Fm * d[a];
-      double dri = 0.0, drj = 0.0;    // density differences weighted for i and j
+      // g = Fm d; every i-sum is (Fm Vj) P and every j-sum (Fm Vi) P with the
+      // same pair product P, computed once
+      const double wgi = Fm * Vj, wgj = Fm * Vi;
+      double drho;
       if (wi || wj) {
         // wall: hydrostatic continuation of the fluid density (as in pass 2)
         const int k = wi ? j : i;
         const double sg = wi ? -1.0 : 1.0;
         double hyd = 0.0;
         for (int a = 0; a < DIM; a++) hyd += grav[a] * sg * d[a];
-        const double drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
-        dri = drho * Vj;
-        drj = drho * Vi;
+        drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
       } else {
-        const double drho = rho[j] - rhoi;
-        dri = drho * Vj;
-        drj = drho * Vi;
+        drho = rho[j] - rhoi;
       }
+      double dd[6];
+      for (int a = 0; a < DIM; a++)
+        for (int b = a; b < DIM; b++) dd[sym<DIM>(a, b)] = d[a] * d[b];
+      double dv[3] = {0.0, 0.0, 0.0};
+      if (!(wi || wj))
+        for (int a = 0; a < DIM; a++) dv[a] = v[j][a] - vi[a];
       if (!wi) {
-        for (int a = 0; a < DIM; a++)
-          for (int b = a; b < DIM; b++) ai[sym<DIM>(a, b)] += d[a] * g[b] * Vj;
+        for (int k = 0; k < NS; k++) ai[k] += wgi * dd[k];
         for (int a = 0; a < DIM; a++) {
-          ai[OC + a] += g[a] * Vj;
-          ai[OR + a] += dri * g[a];
+          ai[OC + a] += wgi * d[a];
+          ai[OR + a] += wgi * drho * d[a];
         }
         if (wj) {
-          for (int a = 0; a < DIM; a++) ai[OW + a] += g[a] * Vj;
+          for (int a = 0; a < DIM; a++) ai[OW + a] += wgi * d[a];
         } else {
           for (int a = 0; a < DIM; a++) {
-            const double dva = (v[j][a] - vi[a]) * Vj;
-            for (int b = 0; b < DIM; b++) ai[OV + a * DIM + b] += dva * g[b];
+            const double t = wgi * dv[a];
+            for (int b = 0; b < DIM; b++) ai[OV + a * DIM + b] += t * d[b];
           }
         }
       }
       if (doj) {
-        for (int a = 0; a < DIM; a++)
-          for (int b = a; b < DIM; b++) aj[sym<DIM>(a, b)] += d[a] * g[b] * Vi;
+        double *aj = acc[j];
+        for (int k = 0; k < NS; k++) aj[k] += wgj * dd[k];
         for (int a = 0; a < DIM; a++) {
-          aj[OC + a] -= g[a] * Vi;
-          aj[OR + a] += drj * g[a];
+          aj[OC + a] -= wgj * d[a];
+          aj[OR + a] += wgj * drho * d[a];
         }
         if (wi) {
-          for (int a = 0; a < DIM; a++) aj[OW + a] -= g[a] * Vi;
+          for (int a = 0; a < DIM; a++) aj[OW + a] -= wgj * d[a];
         } else {
           for (int a = 0; a < DIM; a++) {
-            const double dva = (v[j][a] - vi[a]) * Vi;
-            for (int b = 0; b < DIM; b++) aj[OV + a * DIM + b] += dva * g[b];
+            const double t = wgj * dv[a];
+            for (int b = 0; b < DIM; b++) aj[OV + a * DIM + b] += t * d[b];
           }
         }
       }
@@ -366,6 +377,7 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
       for (int k = 0; k < NA; k++) acci[k] += ai[k];
     }
   }
+  cjstart[inum] = nc;
 }
 
 /* owned atoms: lambda, renormalised gradients, transport velocity v0 */
@@ -455,17 +467,14 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
     const double *gi = grad[i];
     const double *cutsqi = cutsq[itype], *kinvRi = kinvR[itype], *kcoefi = kcoef[itype];
     double fi[3] = {0.0, 0.0, 0.0}, dmi = 0.0, dvi = 0.0;
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for (int jj = cjstart[ii]; jj < cjstart[ii + 1]; jj++) {
+      const int j = cjlist[jj];    // inside the cutoff, not wall-wall (pass 1)
       const int jtype = type[j];
       const int wj = wall[jtype];
       double d[3];
       for (int a = 0; a < DIM; a++) d[a] = x[j][a] - xi[a];
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
-      if (rsq >= cutsqi[jtype] || (wi && wj)) continue;
       const double r = sqrt(rsq);
       const double s1 = 1.0 - r * kinvRi[jtype];
       const double Fm = kcoefi[jtype] * s1 * s1 * s1;

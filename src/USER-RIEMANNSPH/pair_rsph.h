@@ -19,6 +19,8 @@ PairStyle(rsph,PairRsph);
 #include "pair.h"
 #include "rsph_limiter.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairRsph : public Pair {
@@ -61,6 +63,7 @@ class PairRsph : public Pair {
   double **grad;          // grad rho (d) then grad v (d*d, row a = component of v)
   int nacc, ngrad, commstage;
   const int *wall;
+  std::vector<int> cjlist, cjstart;    // pairs inside the cutoff, written by pass 1
 
   void allocate();
   void grow();
