@@ -47,7 +47,7 @@ test: setup
 
 _test: build/riemannsphplugin.so
 	cd build && ctest --output-on-failure
-	$(PY) -m pytest -q -p no:cacheprovider tests/lammps
+	$(PY) -m pytest -q -p no:cacheprovider tests/python tests/lammps
 	$(MPIRUN) $(PY) -m pytest -q -p no:cacheprovider tests/mpi
 
 examples: setup

@@ -1,0 +1,49 @@
+"""Pressure-probe post-processing: reading probe files, moving-average filtering,
+peak arrival times and the peak propagation speed U_P along a plate."""
+import numpy as np
+
+
+def read_probes(path):
+    """A probe file: '# time p1 p2 ...' header lines, then rows. Returns (t, P[n_t, n_probes])."""
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    return data[:, 0], data[:, 1:]
+
+
+def moving_average(t, p, target_rate):
+    """Moving average over a window of 1/target_rate (e.g. 25 MHz down to 100 kHz),
+    centred, same length as the input; the window is clipped at the ends."""
+    t = np.asarray(t, float)
+    p = np.asarray(p, float)
+    window = 1.0 / target_rate
+    dt = np.median(np.diff(t))
+    n = max(1, int(round(window / dt)))
+    if n == 1:
+        return p.copy()
+    kernel = np.ones(n)
+    if p.ndim == 1:
+        s = np.convolve(p, kernel, mode="same")
+        c = np.convolve(np.ones_like(p), kernel, mode="same")
+        return s / c
+    return np.column_stack([moving_average(t, p[:, k], target_rate) for k in range(p.shape[1])])
+
+
+def peak_times(t, p):
+    """Time and value of the maximum of each probe column."""
+    p = np.atleast_2d(np.asarray(p, float).T).T
+    k = np.argmax(p, axis=0)
+    return np.asarray(t)[k], p[k, np.arange(p.shape[1])]
+
+
+def propagation_speed(positions, arrival_times):
+    """U_P by a linear least-squares fit of position against peak arrival time.
+    Returns (U_P, standard deviation of U_P from the fit residuals)."""
+    x = np.asarray(positions, float)
+    t = np.asarray(arrival_times, float)
+    if len(x) < 3:
+        raise ValueError("U_P needs at least 3 probes")
+    A = np.column_stack([t, np.ones_like(t)])
+    coef, res, *_ = np.linalg.lstsq(A, x, rcond=None)
+    resid = x - A @ coef
+    s2 = resid @ resid / (len(x) - 2)
+    cov = s2 * np.linalg.inv(A.T @ A)
+    return float(coef[0]), float(np.sqrt(cov[0, 0]))

@@ -1,0 +1,59 @@
+"""Theory formulas against the seed paper's numbers; probe post-processing on
+synthetic signals with known answers."""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from riemannsph import probes, theory  # noqa: E402
+
+
+def test_vertical_4deg_numbers():
+    # seed section 3 / physics.md 1.2: U_P = 134.8 m/s, Wagner 91 bar (90.83), water hammer 88.86 bar
+    assert theory.wagner_up(6.0, 4.0) == pytest.approx(134.8, abs=0.05)
+    assert theory.wagner_peak_pressure(1000.0, 6.0, 4.0) / 1e5 == pytest.approx(90.83, abs=0.01)
+    assert theory.wagner_peak_pressure(1.0, 1.0, 4.0) == pytest.approx(252.30, abs=0.01)
+    assert theory.water_hammer(1000.0, 1481.0, 6.0) / 1e5 == pytest.approx(88.86, abs=0.01)
+    # Wagner satisfies C_P = 1 exactly
+    up = theory.wagner_up(6.0, 4.0)
+    assert theory.cp_peak(theory.wagner_peak_pressure(1000.0, 6.0, 4.0), 1000.0, up) == pytest.approx(1.0)
+
+
+def test_ditching_cp():
+    assert theory.cp_peak_ditching(40.0, 1.5, 47.3) == pytest.approx(4.76, abs=0.01)   # quoted 4.77
+    assert theory.cp_peak_ditching(40.0, 1.5, 23.6) == pytest.approx(2.52, abs=0.01)
+    assert 0.5 * 1000 * 40**2 * (1 + (1.5 / 40) ** 2) == pytest.approx(801125.0)
+    assert theory.cp_ditching(801125.0, 1000.0, 40.0, 1.5) == pytest.approx(1.0)
+
+
+def test_moving_average_and_peaks():
+    t = np.arange(0, 1e-3, 4e-8)                        # 25 MHz
+    p = np.where(np.abs(t - 5e-4) < 5e-6, 100.0, 0.0)   # a 10 us square pulse
+    f = probes.moving_average(t, p, 1e5)                 # 10 us window: a triangle of height ~100
+    assert f.max() == pytest.approx(100.0, rel=0.02)
+    f2 = probes.moving_average(t, p, 5e4)                # 20 us window halves the peak
+    assert f2.max() == pytest.approx(50.0, rel=0.02)
+    assert f2.sum() == pytest.approx(p.sum(), rel=1e-6)  # the filter keeps the impulse
+    tp, pk = probes.peak_times(t, np.column_stack([p, 2 * p]))
+    assert np.allclose(pk, [100.0, 200.0])
+
+
+def test_propagation_speed_fit():
+    x = np.linspace(0.05, 0.6, 12)
+    t = x / 117.0 + 1e-4
+    up, sd = probes.propagation_speed(x, t)
+    assert up == pytest.approx(117.0, rel=1e-10) and sd < 1e-6
+    rng = np.random.default_rng(0)
+    up2, sd2 = probes.propagation_speed(x, t + rng.normal(0, 2e-5, x.size))
+    assert abs(up2 - 117.0) < 4 * sd2 and sd2 > 0
+    with pytest.raises(ValueError):
+        probes.propagation_speed([0, 1], [0, 1])
+
+
+def test_probe_file_round_trip(tmp_path):
+    f = tmp_path / "p.dat"
+    f.write_text("# time P1 P2\n0 1 2\n1e-6 3 4\n")
+    t, P = probes.read_probes(f)
+    assert P.shape == (2, 2) and t[1] == 1e-6 and P[1, 1] == 4
