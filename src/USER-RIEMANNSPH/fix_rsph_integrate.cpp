@@ -4,6 +4,8 @@
 
 #include "fix_rsph_integrate.h"
 
+#include "fix_rsph_body.h"
+
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
@@ -137,6 +139,8 @@ void FixRsphIntegrate::init()
   if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/integrate requires pair_style rsph");
   if (modify->get_fix_by_style("^rsph/integrate$").size() > 1)
     error->all(FLERR, "Only one fix rsph/integrate may be defined");
+  bodies.clear();
+  for (auto f : modify->get_fix_by_style("^rsph/body$")) bodies.push_back(dynamic_cast<FixRsphBody *>(f));
 
   // every fluid type present in the group needs an EOS
   int missing = 0;
@@ -323,9 +327,11 @@ void FixRsphIntegrate::final_integrate()
   if (scheme == RK2) a = a_rk2, b = b_rk2, nstage = 2;
   if (scheme == RK4) a = a_rk4, b = b_rk4, nstage = 4;
 
+  for (auto body : bodies) body->begin_step();
   accumulate(b[0]);    // k1: LAMMPS's own force evaluation at y_n
   for (int s = 1; s < nstage; s++) {
     set_stage(a[s - 1]);
+    for (auto body : bodies) body->place(a[s - 1] * update->dt);
     stage_force();
     accumulate(b[s]);
   }
@@ -339,6 +345,7 @@ void FixRsphIntegrate::final_integrate()
     for (int c = 0; c < 3; c++) v[i][c] = (mom0[i][c] + dt * kmom[i][c]) / m[i];
     update_primitives(i);
   }
+  for (auto body : bodies) body->place(dt);
 }
 
 void FixRsphIntegrate::end_of_step()

@@ -50,6 +50,7 @@ class FixRsphIntegrate : public Fix {
   double dtmax;
   std::vector<RiemannSPH::StiffenedEOS> eos_;
   std::vector<int> eos_set_, wall_;
+  std::vector<class FixRsphBody *> bodies;    // placed at every stage time
 
   int nmax;
   double **x0, *vol0, *m0, **mom0;    // state at the start of the step

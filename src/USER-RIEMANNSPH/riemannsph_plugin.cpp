@@ -13,6 +13,7 @@
 
 #include "atom_vec_rsph.h"
 #include "compute_rsph_atom.h"
+#include "fix_rsph_body.h"
 #include "fix_rsph_integrate.h"
 #include "fix_rsph_shift.h"
 #include "pair_rsph.h"
@@ -29,6 +30,10 @@ static AtomVec *avec_rsph_creator(LAMMPS *lmp) { return new AtomVecRsph(lmp); }
 static Compute *compute_atom_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeRsphAtom(lmp, argc, argv);
+}
+static Fix *fix_body_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixRsphBody(lmp, argc, argv);
 }
 static Pair *pair_rsph_creator(LAMMPS *lmp) { return new PairRsph(lmp); }
 static Fix *fix_integrate_creator(LAMMPS *lmp, int argc, char **argv)
@@ -75,6 +80,11 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   plugin.name = "rsph/shift";
   plugin.info = "Riemann-ALE SPH particle shifting (ALE transport velocity)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_shift_creator;
+  (*reg)(&plugin, lmp);
+
+  plugin.name = "rsph/body";
+  plugin.info = "Riemann-ALE SPH rigid body with prescribed motion";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_body_creator;
   (*reg)(&plugin, lmp);
 
   plugin.style = "compute";
