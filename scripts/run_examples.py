@@ -13,6 +13,7 @@ EXAMPLES = {                       # name: arguments of its run.py at CI size
     "hydrostatic": [],
     "dambreak": ["--nx", "25", "50"],
     "dambreak3d": [],
+    "plate4deg": [],
 }
 
 

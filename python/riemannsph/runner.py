@@ -7,7 +7,8 @@ import os
 from pathlib import Path
 
 STYLES = (("atom", "rsph"), ("pair", "rsph"), ("fix", "rsph/integrate"),
-          ("fix", "rsph/shift"), ("fix", "rsph/body"), ("compute", "rsph/atom"))
+          ("fix", "rsph/shift"), ("fix", "rsph/body"), ("fix", "rsph/probe"),
+          ("compute", "rsph/atom"))
 
 
 def repo_root():

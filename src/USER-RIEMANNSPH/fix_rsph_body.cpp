@@ -115,6 +115,7 @@ void FixRsphBody::setup(int vflag)
                  domain->boxlo[a], domain->boxhi[a]);
   if (!ref_init) {    // moment reference: the 'ref' point, else the centroid at the first run
     for (int a = 0; a < 3; a++) ref[a] = ref_set ? ref_user[a] : gc[a] / gc[3];
+    for (int a = 0; a < 3; a++) ref_first[a] = ref[a];
     ref_init = true;
   }
   begin_step();
@@ -184,11 +185,11 @@ double FixRsphBody::compute_vector(int n)
 
 void FixRsphBody::write_restart(FILE *fp)
 {
-  double buf[3] = {ref[0], ref[1], ref[2]};
-  int n = 3 * sizeof(double);
+  double buf[6] = {ref[0], ref[1], ref[2], ref_first[0], ref_first[1], ref_first[2]};
+  int n = 6 * sizeof(double);
   if (comm->me == 0) {
     fwrite(&n, sizeof(int), 1, fp);
-    fwrite(buf, sizeof(double), 3, fp);
+    fwrite(buf, sizeof(double), 6, fp);
   }
 }
 
@@ -196,5 +197,6 @@ void FixRsphBody::restart(char *buf)
 {
   auto d = (double *) buf;
   for (int a = 0; a < 3; a++) ref[a] = ref0[a] = d[a];
+  for (int a = 0; a < 3; a++) ref_first[a] = d[a + 3];
   ref_init = true;
 }

@@ -39,12 +39,17 @@ class FixRsphBody : public Fix {
   void begin_step();         // remember the positions at t_n, evaluate the velocity
   void place(double h);      // move to t_n + h
   const double *velocity() const { return vel; }
+  // displacement of the body since its first setup (probes ride on it)
+  void displacement(double *d) const
+  {
+    for (int a = 0; a < 3; a++) d[a] = ref[a] - ref_first[a];
+  }
 
  private:
   std::string vstr[3];
   int vvar[3];
   double vconst[3], vel[3];
-  double ref[3], ref0[3], ref_user[3];    // moment reference now, at t_n, as given
+  double ref[3], ref0[3], ref_user[3], ref_first[3];    // moment reference now, at t_n, as given
   bool ref_set, ref_init;
   double fm[6];
   int nmax;

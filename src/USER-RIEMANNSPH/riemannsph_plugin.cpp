@@ -14,6 +14,7 @@
 #include "atom_vec_rsph.h"
 #include "compute_rsph_atom.h"
 #include "fix_rsph_body.h"
+#include "fix_rsph_probe.h"
 #include "fix_rsph_integrate.h"
 #include "fix_rsph_shift.h"
 #include "pair_rsph.h"
@@ -34,6 +35,10 @@ static Compute *compute_atom_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_body_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixRsphBody(lmp, argc, argv);
+}
+static Fix *fix_probe_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixRsphProbe(lmp, argc, argv);
 }
 static Pair *pair_rsph_creator(LAMMPS *lmp) { return new PairRsph(lmp); }
 static Fix *fix_integrate_creator(LAMMPS *lmp, int argc, char **argv)
@@ -85,6 +90,11 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   plugin.name = "rsph/body";
   plugin.info = "Riemann-ALE SPH rigid body with prescribed motion";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_body_creator;
+  (*reg)(&plugin, lmp);
+
+  plugin.name = "rsph/probe";
+  plugin.info = "Riemann-ALE SPH pressure probes on a body";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_probe_creator;
   (*reg)(&plugin, lmp);
 
   plugin.style = "compute";

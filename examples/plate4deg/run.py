@@ -1,0 +1,100 @@
+"""Vertical entry of a flat plate at 4 deg deadrise (seed section 3), at CI size.
+
+L = 0.64 m, U = 6 m/s, c0 = 100 U; a row of point probes along the plate gives the
+peak arrival times, hence U_P (linear fit), P_max at P12 (s = 0.236 m) and C_P.
+Compared with the paper's Table 1 (SPH: 117 m/s, 70 bar, C_P 1.03; experiment:
+104 m/s, 30 bar) and theory (Wagner U_P = 134.8 m/s, 91 bar; water hammer).
+
+    python run.py [--dx 0.01] [--width 2] [--depth 1]
+
+No adaptive refinement yet: at the CI spacing (10 mm, L/dx = 64) the pressure
+peak is not resolved (P_max and C_P far below the paper), U_P is.
+"""
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+from riemannsph import probes, theory  # noqa: E402
+from riemannsph.checks import Check, write_report  # noqa: E402
+from riemannsph.scenes import PlateScene  # noqa: E402
+
+P12 = 0.236
+PAPER = {"U_P_sph": 117.0, "P_max_sph_bar": 70.0, "C_P_sph": 1.03, "U_P_exp": 104.0, "P_max_exp_bar": 30.0}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dx", type=float, default=0.01)
+    ap.add_argument("--width", type=float, default=2.0)
+    ap.add_argument("--depth", type=float, default=1.0)
+    ap.add_argument("--c0", type=float, default=600.0)
+    ap.add_argument("--out", default=str(ROOT / "out" / "plate4deg"))
+    ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
+    a = ap.parse_args(argv)
+    out = Path(a.out)
+    pos = [P12] + [round(s, 4) for s in np.arange(0.04, 0.62, 0.04)]
+    sc = PlateScene(dx=a.dx, width=a.width, depth=a.depth, c0=a.c0, probes=pos, out=str(out))
+    print(f"      running the 4 deg plate, dx = {a.dx} m (progress: tail -f {out / 'log.lammps'})", flush=True)
+    t0 = time.perf_counter()
+    r = sc.run()
+    wall = time.perf_counter() - t0
+    t, P = probes.read_probes(out / "probes.dat")
+    tp, pk = probes.peak_times(t, P)
+    row = np.array(pos[1:])
+    # away from the plate ends, as the paper's Table 1
+    keep = (row > 0.1) & (row < 0.55)
+    up, sd = probes.propagation_speed(row[keep], tp[1:][keep])
+    p12 = pk[0]
+    cp = theory.cp_peak(np.mean(pk[1:][keep]), 1000.0, up)
+    common = dict(wall_s=wall, particles=r["natoms"], steps=r["steps"])
+    checks = [
+        Check("plate4deg", "fluid particles inside the plate", r["inside"], 0, 0, "max", **common),
+        Check("plate4deg", f"U_P [m/s] (fit +- {sd:.1f})", up, PAPER["U_P_sph"], 0.10, "rel", **common),
+    ]
+    for c in checks:
+        print(c.line(), flush=True)
+    print(f"INFO  plate4deg      P_max at P12 = {p12/1e5:.1f} bar (paper SPH 70, experiment 30, Wagner "
+          f"{theory.wagner_peak_pressure(1000, 6, 4)/1e5:.1f}, water hammer rho c0 U = "
+          f"{theory.water_hammer(1000, a.c0, 6)/1e5:.1f}); C_P = {cp:.2f} (paper 1.03): the peak is "
+          f"not resolved at L/dx = {0.64/a.dx:.0f}", flush=True)
+    summary = dict(dx=a.dx, U_P=up, U_P_sd=sd, P12_max=p12, C_P=cp, wall=wall, **r)
+    (out / "summary.json").write_text(json.dumps(summary, indent=1))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    for k in range(1, P.shape[1], 2):
+        ax[0].plot(t * 1e3, P[:, k] / 1e5, lw=0.8, label=f"s = {pos[k]:.2f} m")
+    ax[0].plot(t * 1e3, P[:, 0] / 1e5, "k", lw=1.5, label="P12 (s = 0.236 m)")
+    ax[0].axhline(theory.wagner_peak_pressure(1000, 6, 4) / 1e5, color="r", ls="--", label="Wagner 91 bar")
+    ax[0].axhline(PAPER["P_max_sph_bar"], color="g", ls=":", label="paper SPH 70 bar")
+    ax[0].set_xlabel("t [ms]")
+    ax[0].set_ylabel("p [bar]")
+    ax[0].legend(fontsize=7, ncol=2)
+    ax[0].set_title(f"probe pressures, dx = {a.dx*1e3:g} mm")
+    ax[1].plot(tp[1:] * 1e3, row, "o", label="peak arrival")
+    tt = np.linspace(tp[1:][keep].min(), tp[1:][keep].max(), 10)
+    b = np.polyfit(tp[1:][keep], row[keep], 1)
+    ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s")
+    ax[1].set_xlabel("peak time [ms]")
+    ax[1].set_ylabel("s along the plate [m]")
+    ax[1].set_title("U_P: paper SPH 117, exp. 104, Wagner 134.8 m/s")
+    ax[1].legend()
+    fig.tight_layout()
+    fig.savefig(out / "plate4deg.png", dpi=110)
+    print(f"plot: {out / 'plate4deg.png'}")
+    if a.report:
+        write_report(checks, a.report)
+    return 0 if all(c.passed for c in checks) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,156 @@
+"""Scene builder for plate water-entry runs: writes and runs the LAMMPS input of a
+plate scene from its physical parameters, with only the fixes the scene needs.
+
+    from riemannsph.scenes import PlateScene
+    sc = PlateScene(alpha=4.0, U=6.0, c0=600.0, dx=0.005, probes=[0.236])
+    result = sc.run()          # serial, or under mpirun with comm=MPI.COMM_WORLD
+"""
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .runner import open_lammps
+
+
+@dataclass
+class PlateScene:
+    L: float = 0.64                 # plate length along its face (m)
+    alpha: float = 4.0              # deadrise / pitch angle (degrees); the left edge is lowest
+    U: float = 6.0                  # vertical entry speed (m/s, downwards)
+    Uh: float = 0.0                 # horizontal speed (m/s, +x: ditching)
+    c0: float = 600.0               # sound speed (m/s)
+    rho0: float = 1000.0
+    dx: float = 0.01                # particle spacing (m)
+    width: float = 3.0              # tank width (m)
+    depth: float = 1.5              # water depth (m)
+    left_wall: bool = False         # symmetric variant: a vertical wall at the plate's left edge
+    probes: list = field(default_factory=lambda: [0.236])   # distances from the left edge (m)
+    sensor: float = 0.0             # sensor diameter (m), 0: point values only
+    filter_rate: float = 0.0        # moving-average target rate (Hz), 0: none
+    t_end: float = 0.0              # 0: until the spray root has crossed the plate
+    shift: bool = True
+    out: str = "out/plate"
+    edge_x: float = 0.0
+
+    @property
+    def layers(self):
+        return 4                    # wall and plate thickness in particles (R/dx in 2D)
+
+    def plate_particles(self):
+        """Plate particles in 2D: the wetted face is the lower face, through the left edge."""
+        a = math.radians(self.alpha)
+        t = np.array([math.cos(a), math.sin(a)])
+        n_in = np.array([-math.sin(a), math.cos(a)])          # from the face into the plate
+        edge = np.array([self.edge_x, 0.5 * self.dx])         # half a spacing above the water
+        ns = int(round(self.L / self.dx))
+        pts = [edge + (i + 0.5) * self.dx * t + (k + 0.5) * self.dx * n_in
+               for i in range(ns) for k in range(self.layers)]
+        return np.array(pts), edge, t, np.array([math.sin(a), -math.cos(a)])
+
+    def end_time(self):
+        if self.t_end > 0:
+            return self.t_end
+        # the plate's right end reaches the still-water level, plus 20%
+        return 1.2 * (0.5 * self.dx + self.L * math.sin(math.radians(self.alpha))) / self.U
+
+    def commands(self):
+        dx, nw = self.dx, self.layers
+        W, D = self.width, self.depth
+        xl, xr = -W / 2, W / 2
+        m = (nw + 1) * dx
+        top = 0.5 * dx + self.L * math.sin(math.radians(self.alpha)) + 2 * nw * dx
+        lines = f"""
+units si
+dimension 2
+boundary f f p
+atom_style rsph
+atom_modify map array
+region box block {xl - m} {xr + m} {-D - m} {top + self.U * self.end_time() + m} -0.5 0.5 units box
+create_box 3 box
+lattice sq {dx} origin 0.5 0.5 0
+region water block {xl} {xr} {-D} 0 INF INF units box
+region outer block {xl - nw * dx} {xr + nw * dx} {-D - nw * dx} {0.5 * dx} INF INF units box
+region inner block {xl} {xr} {-D} INF INF INF units box side out
+region walls intersect 2 outer inner
+create_atoms 1 region water
+create_atoms 2 region walls
+"""
+        if self.left_wall:
+            lines += f"region symwall block {self.edge_x - nw * dx} {self.edge_x} {-D} {0.5 * dx} INF INF units box\n"
+            lines += "delete_atoms region symwall\n"
+            lines += "create_atoms 2 region symwall\n"
+        return lines
+
+    def check_geometry(self):
+        pts = self.plate_particles()[0]
+        if pts[:, 0].min() < -self.width / 2 or pts[:, 0].max() > self.width / 2:
+            raise ValueError(f"the plate spans x = [{pts[:, 0].min():.4g}, {pts[:, 0].max():.4g}] m, "
+                             f"outside the tank [{-self.width / 2:.4g}, {self.width / 2:.4g}] m: "
+                             "move edge_x or widen the tank")
+        if self.dx <= 0 or self.L <= 0 or not 0 < self.alpha < 90:
+            raise ValueError("need dx > 0, L > 0 and 0 < alpha < 90 degrees")
+        for s in self.probes:
+            if not 0 <= s <= self.L:
+                raise ValueError(f"probe at s = {s} m is not on the plate (0..{self.L} m)")
+
+    def run(self, comm=None, screen=False):
+        self.check_geometry()
+        out = Path(self.out)
+        if comm is None or comm.rank == 0:
+            out.mkdir(parents=True, exist_ok=True)
+        lmp = open_lammps(comm=comm, screen=screen, log=str(out / "log.lammps"))
+        lmp.commands_string(self.commands())
+        pts, edge, t, n_fluid = self.plate_particles()
+        me = 0 if comm is None else comm.rank
+        if me == 0:
+            xyz = np.column_stack([pts, np.zeros(len(pts))]).ravel().tolist()
+            lmp.create_atoms(len(pts), None, [3] * len(pts), xyz)
+        else:
+            lmp.create_atoms(0, None, [], [])
+        probes = " ".join(f"{s:.10g}" for s in self.probes)
+        opt = ""
+        if self.sensor > 0:
+            opt += f" diameter {self.sensor}"
+        if self.filter_rate > 0:
+            opt += f" filter {self.filter_rate}"
+        lmp.commands_string(f"""
+group water type 1
+group plate type 3
+set group all sph/rho {self.rho0}
+set group all volume {self.dx ** 2}
+pair_style rsph
+pair_coeff * * {self.dx}
+neighbor {0.3 * self.dx} bin
+neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
+fix int all rsph/integrate eos 1 {self.rho0} {self.c0} 7 0 wall 2*3
+{"fix shift water rsph/shift uref " + str(self.U) if self.shift else ""}
+fix body plate rsph/body vel {self.Uh} {-self.U} 0
+fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
+thermo_style custom step time dt f_body[2] f_int[1] cpu
+thermo 100
+variable tnow equal time
+fix stop all halt 1 v_tnow >= {self.end_time()} error continue
+""")
+        lmp.command("run 100000000")
+        res = dict(natoms=lmp.get_natoms(), steps=lmp.extract_global("ntimestep"),
+                   time=lmp.extract_global("atime"))
+        n = lmp.extract_global("nlocal")
+        x = np.array(lmp.numpy.extract_atom("x")[:n, :2])
+        typ = np.array(lmp.numpy.extract_atom("type")[:n])
+        res["inside"] = self.count_inside(x[typ == 1], res["time"])
+        if comm is not None:
+            res["inside"] = comm.allreduce(res["inside"])
+        lmp.close()
+        return res
+
+    def count_inside(self, xf, time):
+        """Fluid particles whose centre lies inside the plate (moved to 'time')."""
+        a = math.radians(self.alpha)
+        t = np.array([math.cos(a), math.sin(a)])
+        n_in = np.array([-math.sin(a), math.cos(a)])
+        edge = np.array([self.edge_x + self.Uh * time, 0.5 * self.dx - self.U * time])
+        r = xf - edge
+        s, h = r @ t, r @ n_in
+        return int(np.sum((s > 0) & (s < self.L) & (h > 0) & (h < self.layers * self.dx)))

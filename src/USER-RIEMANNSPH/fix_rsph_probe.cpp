@@ -1,0 +1,322 @@
+/* ----------------------------------------------------------------------
+   riemannsph: fix rsph/probe (see fix_rsph_probe.h)
+------------------------------------------------------------------------- */
+
+#include "fix_rsph_probe.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_rsph_body.h"
+#include "fix_rsph_integrate.h"
+#include "force.h"
+#include "modify.h"
+#include "pair_rsph.h"
+#include "rsph_kernel.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace RiemannSPH;
+
+/* fix ID group rsph/probe body BODY edge x y z tangent tx ty tz normal nx ny nz
+       length L [width W] probes N s1 ... sN (2D) | probes N s1 w1 ... sN wN (3D)
+       [diameter D] [every N | rate HZ] [filter HZ] file NAME */
+FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), body(nullptr), fint(nullptr), pair(nullptr), length(0.0), width(0.0),
+    diameter(0.0), nprobe(0), nsub(1), every_steps(1), rate(0.0), filter_rate(0.0),
+    next_sample(0.0), fp(nullptr)
+{
+  const int dim = domain->dimension;
+  for (int a = 0; a < 3; a++) origin[a] = tangent[a] = normal[a] = binormal[a] = 0.0;
+  bool have_edge = false, have_t = false, have_n = false;
+  auto vec3 = [&](int iarg, double *v, const char *key) {
+    if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, std::string("fix rsph/probe ") + key, error);
+    for (int a = 0; a < 3; a++) v[a] = utils::numeric(FLERR, arg[iarg + 1 + a], false, lmp);
+  };
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    auto need = [&](int n) {
+      if (iarg + n + 1 > narg) utils::missing_cmd_args(FLERR, "fix rsph/probe " + key, error);
+    };
+    if (key == "body") {
+      need(1);
+      bodyid = arg[iarg + 1];
+      iarg += 2;
+    } else if (key == "edge") {
+      vec3(iarg, origin, "edge");
+      have_edge = true;
+      iarg += 4;
+    } else if (key == "tangent") {
+      vec3(iarg, tangent, "tangent");
+      have_t = true;
+      iarg += 4;
+    } else if (key == "normal") {
+      vec3(iarg, normal, "normal");
+      have_n = true;
+      iarg += 4;
+    } else if (key == "length") {
+      need(1);
+      length = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (key == "width") {
+      need(1);
+      width = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (key == "probes") {
+      need(1);
+      nprobe = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nprobe < 1) error->all(FLERR, "fix rsph/probe: probes needs a count >= 1");
+      const int per = (dim == 3) ? 2 : 1;
+      need(1 + per * nprobe);
+      for (int k = 0; k < nprobe; k++) {
+        spos.push_back(utils::numeric(FLERR, arg[iarg + 2 + per * k], false, lmp));
+        wpos.push_back(dim == 3 ? utils::numeric(FLERR, arg[iarg + 3 + per * k], false, lmp) : 0.0);
+      }
+      iarg += 2 + per * nprobe;
+    } else if (key == "diameter") {
+      need(1);
+      diameter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (diameter < 0.0) error->all(FLERR, "fix rsph/probe: diameter must be >= 0");
+      iarg += 2;
+    } else if (key == "every") {
+      need(1);
+      every_steps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (every_steps < 1) error->all(FLERR, "fix rsph/probe: every must be >= 1");
+      iarg += 2;
+    } else if (key == "rate") {
+      need(1);
+      rate = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rate <= 0.0) error->all(FLERR, "fix rsph/probe: rate must be > 0 (samples per time unit)");
+      iarg += 2;
+    } else if (key == "filter") {
+      need(1);
+      filter_rate = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (filter_rate <= 0.0) error->all(FLERR, "fix rsph/probe: filter rate must be > 0");
+      iarg += 2;
+    } else if (key == "file") {
+      need(1);
+      filename = arg[iarg + 1];
+      iarg += 2;
+    } else
+      error->all(FLERR,
+                 "fix rsph/probe: unknown keyword '{}' (known: body, edge, tangent, normal, "
+                 "length, width, probes, diameter, every, rate, filter, file)",
+                 key);
+  }
+  if (bodyid.empty() || !have_edge || !have_t || !have_n || nprobe == 0 || length <= 0.0)
+    error->all(FLERR, "fix rsph/probe needs body, edge, tangent, normal, length and probes");
+  if (filename.empty()) error->all(FLERR, "fix rsph/probe needs 'file NAME'");
+  if (dim == 3 && width <= 0.0) error->all(FLERR, "fix rsph/probe: 3D needs 'width W' of the face");
+  auto unit = [&](double *v, const char *what) {
+    const double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (n == 0.0) error->all(FLERR, "fix rsph/probe: {} must not be zero", what);
+    for (int a = 0; a < 3; a++) v[a] /= n;
+  };
+  unit(tangent, "tangent");
+  unit(normal, "normal");
+  if (fabs(tangent[0] * normal[0] + tangent[1] * normal[1] + tangent[2] * normal[2]) > 1e-6)
+    error->all(FLERR, "fix rsph/probe: tangent and normal must be perpendicular");
+  binormal[0] = normal[1] * tangent[2] - normal[2] * tangent[1];
+  binormal[1] = normal[2] * tangent[0] - normal[0] * tangent[2];
+  binormal[2] = normal[0] * tangent[1] - normal[1] * tangent[0];
+  for (int k = 0; k < nprobe; k++) {
+    if (spos[k] < 0.0 || spos[k] > length)
+      error->all(FLERR, "fix rsph/probe: probe {} at s = {} is not on the body's face (0 <= s <= {})",
+                 k + 1, spos[k], length);
+    if (dim == 3 && fabs(wpos[k]) > 0.5 * width)
+      error->all(FLERR, "fix rsph/probe: probe {} at w = {} is off the face (|w| <= {})", k + 1,
+                 wpos[k], 0.5 * width);
+  }
+  vector_flag = 1;
+  size_vector = nprobe;
+  global_freq = 1;
+  extvector = 0;
+  nevery = 1;
+  point.assign(nprobe, 0.0);
+  sensor.assign(nprobe, 0.0);
+  filtered.assign(nprobe, 0.0);
+}
+
+FixRsphProbe::~FixRsphProbe()
+{
+  if (fp) fclose(fp);
+}
+
+int FixRsphProbe::setmask()
+{
+  return END_OF_STEP;
+}
+
+void FixRsphProbe::init()
+{
+  auto f = modify->get_fix_by_id(bodyid);
+  body = dynamic_cast<FixRsphBody *>(f);
+  if (!body) error->all(FLERR, "fix rsph/probe: body {} is not a fix rsph/body", bodyid);
+  pair = dynamic_cast<PairRsph *>(force->pair_match("rsph", 1, 0));
+  if (!pair) error->all(FLERR, "fix rsph/probe requires pair_style rsph");
+  auto fints = modify->get_fix_by_style("^rsph/integrate$");
+  if (fints.size() != 1) error->all(FLERR, "fix rsph/probe requires one fix rsph/integrate");
+  fint = dynamic_cast<FixRsphIntegrate *>(fints[0]);
+
+  // sensor resolution: sub-points every quarter of the finest fluid spacing
+  double dxmin = 1e300;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (!fint->is_wall(t) && pair->dx[t][t] > 0.0) dxmin = MIN(dxmin, pair->dx[t][t]);
+  if (diameter > 0.0 && diameter < dxmin && comm->me == 0)
+    error->warning(FLERR, "fix rsph/probe: sensor diameter {} is smaller than the particle spacing "
+                   "{}: the sensor average equals the point value", diameter, dxmin);
+  nsub = diameter > 0.0 ? MAX(5, (int) ceil(diameter / (0.25 * dxmin))) : 1;
+  if (comm->me == 0 && !fp) {
+    fp = fopen(filename.c_str(), "w");
+    if (!fp) error->one(FLERR, "fix rsph/probe: cannot open file {}", filename);
+    fprintf(fp, "# fix rsph/probe %s: Shepard-interpolated fluid pressure on the face of body %s\n",
+            id, bodyid.c_str());
+    fprintf(fp, "# probes (s%s):", domain->dimension == 3 ? ", w" : "");
+    for (int k = 0; k < nprobe; k++) {
+      if (domain->dimension == 3) fprintf(fp, " (%g,%g)", spos[k], wpos[k]);
+      else fprintf(fp, " %g", spos[k]);
+    }
+    fprintf(fp, "\n# time");
+    for (int k = 0; k < nprobe; k++) fprintf(fp, " p%d", k + 1);
+    if (diameter > 0.0)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " sensor%d", k + 1);
+    if (filter_rate > 0.0)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " filtered%d", k + 1);
+    fprintf(fp, "\n");
+  }
+}
+
+void FixRsphProbe::setup(int)
+{
+  if (rate > 0.0 && rate * update->dt > 1.0 + 1e-12)
+    error->all(FLERR, "fix rsph/probe: sampling rate {:.6g} is above the step rate 1/dt = {:.6g}: "
+               "lower 'rate' or use 'every 1'", rate, 1.0 / update->dt);
+  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  if (rate > 0.0 && next_sample <= 0.0) next_sample = time;
+  sample(time);
+}
+
+// sample points: per probe, nsub points across the sensor (the centre if no sensor)
+void FixRsphProbe::points(std::vector<double> &xyz) const
+{
+  double disp[3];
+  body->displacement(disp);
+  const int dim = domain->dimension;
+  xyz.clear();
+  for (int k = 0; k < nprobe; k++) {
+    double c[3];
+    for (int a = 0; a < 3; a++)
+      c[a] = origin[a] + disp[a] + spos[k] * tangent[a] + wpos[k] * binormal[a];
+    xyz.insert(xyz.end(), c, c + 3);    // the centre first, then the sensor points
+    if (nsub == 1) continue;
+    if (dim == 2) {
+      for (int q = 0; q < nsub; q++) {
+        const double u = diameter * ((q + 0.5) / nsub - 0.5);
+        for (int a = 0; a < 3; a++) xyz.push_back(c[a] + u * tangent[a]);
+      }
+    } else {    // a disc: square grid clipped to the circle
+      for (int q = 0; q < nsub; q++)
+        for (int r = 0; r < nsub; r++) {
+          const double u = diameter * ((q + 0.5) / nsub - 0.5), w = diameter * ((r + 0.5) / nsub - 0.5);
+          if (u * u + w * w > 0.25 * diameter * diameter) continue;
+          for (int a = 0; a < 3; a++) xyz.push_back(c[a] + u * tangent[a] + w * binormal[a]);
+        }
+    }
+  }
+}
+
+void FixRsphProbe::sample(double time)
+{
+  std::vector<double> xyz;
+  points(xyz);
+  const int npt = xyz.size() / 3;
+  std::vector<double> loc(2 * npt, 0.0), all(2 * npt, 0.0);
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int q = 0; q < npt; q++)
+    for (int a = 0; a < 3; a++) lo[a] = MIN(lo[a], xyz[3 * q + a]), hi[a] = MAX(hi[a], xyz[3 * q + a]);
+  double Rmax = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) Rmax = MAX(Rmax, pair->cut[t][t]);
+  const int dim = domain->dimension;
+  double **x = atom->x;
+  const int *type = atom->type;
+  const double *rho = atom->rho, *vol = atom->vfrac;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = type[i];
+    if (fint->is_wall(t)) continue;
+    bool near = true;
+    for (int a = 0; a < dim; a++)
+      if (x[i][a] < lo[a] - Rmax || x[i][a] > hi[a] + Rmax) near = false;
+    if (!near) continue;
+    const double R = pair->cut[t][t];
+    const double p = fint->eos(t).pressure(rho[i]);
+    for (int q = 0; q < npt; q++) {
+      double r2 = 0.0;
+      for (int a = 0; a < dim; a++) {
+        const double d = x[i][a] - xyz[3 * q + a];
+        r2 += d * d;
+      }
+      if (r2 >= R * R) continue;
+      const double r = sqrt(r2);
+      const double w = (dim == 2 ? wendland_w<2>(r, R) : wendland_w<3>(r, R)) * vol[i];
+      loc[2 * q] += p * w;
+      loc[2 * q + 1] += w;
+    }
+  }
+  MPI_Allreduce(loc.data(), all.data(), 2 * npt, MPI_DOUBLE, MPI_SUM, world);
+  // a dry point (no fluid within the kernel) reads 0
+  auto val = [&](int q) { return all[2 * q + 1] > 0.0 ? all[2 * q] / all[2 * q + 1] : 0.0; };
+  const int per = npt / nprobe;
+  for (int k = 0; k < nprobe; k++) {
+    point[k] = val(k * per);
+    if (per == 1) {
+      sensor[k] = point[k];
+      continue;
+    }
+    double s = 0.0;
+    for (int q = k * per + 1; q < (k + 1) * per; q++) s += val(q);
+    sensor[k] = s / (per - 1);
+  }
+  if (filter_rate > 0.0) {
+    window.emplace_back(time, diameter > 0.0 ? sensor : point);
+    while (!window.empty() && window.front().first < time - 1.0 / filter_rate) window.pop_front();
+    for (int k = 0; k < nprobe; k++) {
+      double s = 0.0;
+      for (auto &w : window) s += w.second[k];
+      filtered[k] = s / window.size();
+    }
+  }
+  if (fp) {
+    fprintf(fp, "%.10g", time);
+    for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", point[k]);
+    if (diameter > 0.0)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", sensor[k]);
+    if (filter_rate > 0.0)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", filtered[k]);
+    fprintf(fp, "\n");
+    fflush(fp);
+  }
+}
+
+void FixRsphProbe::end_of_step()
+{
+  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  if (rate > 0.0) {
+    if (time + 1e-12 / rate < next_sample) return;
+    while (next_sample <= time + 1e-12 / rate) next_sample += 1.0 / rate;
+  } else if (update->ntimestep % every_steps) {
+    return;
+  }
+  sample(time);
+}
+
+// latest sensor value (point value without a sensor diameter)
+double FixRsphProbe::compute_vector(int n)
+{
+  return diameter > 0.0 ? sensor[n] : point[n];
+}
