@@ -73,6 +73,11 @@ PairRsph::~PairRsph()
     memory->destroy(kinvR);
     memory->destroy(kcoef);
   }
+  free_peratom();
+}
+
+void PairRsph::free_peratom()
+{
   memory->destroy(pres);
   memory->destroy(csnd);
   memory->destroy(icsq);
@@ -198,14 +203,7 @@ void PairRsph::grow()
 {
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
-  memory->destroy(pres);
-  memory->destroy(csnd);
-  memory->destroy(icsq);
-  memory->destroy(lambda);
-  memory->destroy(acc);
-  memory->destroy(grad);
-  memory->destroy(gradc);
-  memory->destroy(normal);
+  free_peratom();
   memory->create(icsq, nmax, "pair:icsq");
   memory->create(pres, nmax, "pair:pres");
   memory->create(csnd, nmax, "pair:csnd");

@@ -67,6 +67,7 @@ class PairRsph : public Pair {
 
   void allocate();
   void grow();
+  void free_peratom();
   template <int DIM> void finish_pass1();
   template <int DIM, int NEWTON> void pass1();
   template <int DIM, int NEWTON, int LIM> void pass2();

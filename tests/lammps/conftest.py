@@ -59,3 +59,14 @@ fix int all rsph/integrate eos 1 1000 {c0} 7 0 {extra}
 def run_dambreak(variables, comm=None, pre=()):
     Path(variables.get("out", "out")).mkdir(parents=True, exist_ok=True)
     return run_input(DAMBREAK, variables, comm=comm, pre=pre)
+
+
+def error_of(commands, pre=""):
+    """The LAMMPS error message that the commands raise (fails if they raise none)."""
+    L = open_lammps()
+    try:
+        with pytest.raises(Exception) as e:
+            L.commands_string(pre + commands)
+        return str(e.value)
+    finally:
+        L.close()

@@ -1,6 +1,7 @@
 """Bad input stops with a LAMMPS error that says what to change."""
 import pytest
 
+import conftest
 from conftest import ROOT, open_lammps, periodic_box
 
 SETUP = """
@@ -18,13 +19,7 @@ set group all volume 1e-4
 
 
 def error_of(commands, pre=SETUP):
-    L = open_lammps()
-    try:
-        with pytest.raises(Exception) as e:
-            L.commands_string(pre + commands)
-        return str(e.value)
-    finally:
-        L.close()
+    return conftest.error_of(commands, pre)
 
 
 def test_unknown_pair_keyword():

@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+import conftest
 from conftest import open_lammps
 
 BASE = """
@@ -73,13 +74,7 @@ def test_body_force_and_filtered_probe(tmp_path):
 
 
 def error_of(extra):
-    L = open_lammps()
-    try:
-        with pytest.raises(Exception) as e:
-            L.commands_string(BASE + extra)
-        return str(e.value)
-    finally:
-        L.close()
+    return conftest.error_of(extra, BASE)
 
 
 def test_probe_not_on_the_face(tmp_path):
