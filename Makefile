@@ -4,6 +4,7 @@
 #   make test       every test: C++ unit tests, LAMMPS-level pytest, serial = MPI
 #   make examples   every example at CI size, one line per check, out/examples.json
 #   make bench      rsph against LAMMPS's sph/taitwater on the same particles, out/bench.json
+#   make stress     stiff and extreme cases (real c0, 2-4 deg, 40 m/s, 30 m/s flat, long and random tanks)
 # Variables: RSPH_CACHE (cache dir), LAMMPS_SOURCE_DIR / LAMMPS_BUILD_DIR (use your own LAMMPS).
 
 RSPH_CACHE ?= $(HOME)/.cache/riemannsph
@@ -21,7 +22,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export RSPH_LMP = $(LMP)
 export PYTHONDONTWRITEBYTECODE = 1
 
-.PHONY: all setup build flagship test examples bench paper docs clean _flagship _test _examples _bench
+.PHONY: all setup build test examples bench stress clean _flagship _test _examples _bench _stress
 
 all: setup
 	@$(MAKE) --no-print-directory _flagship
@@ -61,6 +62,12 @@ bench: setup
 
 _bench: build/riemannsphplugin.so
 	$(PY) bench/bench.py
+
+stress: setup
+	@$(MAKE) --no-print-directory _stress
+
+_stress: build/riemannsphplugin.so
+	$(PY) scripts/stress.py
 
 clean:
 	rm -rf build out

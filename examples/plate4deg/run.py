@@ -55,7 +55,8 @@ def main(argv=None):
     cp = theory.cp_peak(np.mean(pk[1:][keep]), 1000.0, up)
     common = dict(wall_s=wall, particles=r["natoms"], steps=r["steps"])
     checks = [
-        Check("plate4deg", "fluid particles inside the plate", r["inside"], 0, 0, "max", **common),
+        Check("plate4deg", "fluid particles > dx/4 inside the plate", r["inside"], 0, 0, "max",
+              note=f"deepest fluid centre {r['max_penetration_dx']:.3f} dx past the face", **common),
         Check("plate4deg", f"U_P [m/s] (fit +- {sd:.1f})", up, PAPER["U_P_sph"], 0.10, "rel", **common),
     ]
     for c in checks:

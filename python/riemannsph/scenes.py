@@ -89,8 +89,8 @@ create_atoms 2 region walls
             raise ValueError(f"the plate spans x = [{pts[:, 0].min():.4g}, {pts[:, 0].max():.4g}] m, "
                              f"outside the tank [{-self.width / 2:.4g}, {self.width / 2:.4g}] m: "
                              "move edge_x or widen the tank")
-        if self.dx <= 0 or self.L <= 0 or not 0 < self.alpha < 90:
-            raise ValueError("need dx > 0, L > 0 and 0 < alpha < 90 degrees")
+        if self.dx <= 0 or self.L <= 0 or not 0 <= self.alpha < 90:
+            raise ValueError("need dx > 0, L > 0 and 0 <= alpha < 90 degrees")
         for s in self.probes:
             if not 0 <= s <= self.L:
                 raise ValueError(f"probe at s = {s} m is not on the plate (0..{self.L} m)")
@@ -128,7 +128,10 @@ fix int all rsph/integrate eos 1 {self.rho0} {self.c0} 7 0 wall 2*3
 {"fix shift water rsph/shift uref " + str(self.U) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
-thermo_style custom step time dt f_body[2] f_int[1] cpu
+compute st water rsph/atom
+compute pmax water reduce max c_st[1]
+fix pmax all print 1 "$(time:%.10g) $(c_pmax:%.10g) $(f_int[1]:%.17g)" file {out / 'pmax.dat'} screen no title "# time max_p fluid_mass"
+thermo_style custom step time dt f_body[2] c_pmax f_int[1] cpu
 thermo 100
 variable tnow equal time
 fix stop all halt 1 v_tnow >= {self.end_time()} error continue
@@ -140,17 +143,27 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
         x = np.array(lmp.numpy.extract_atom("x")[:n, :2])
         typ = np.array(lmp.numpy.extract_atom("type")[:n])
         res["inside"] = self.count_inside(x[typ == 1], res["time"])
+        res["max_penetration_dx"] = self.max_penetration
+        fields = [np.array(lmp.numpy.extract_atom(k)[:n]) for k in ("x", "v", "rho", "vfrac")]
+        res["finite"] = bool(all(np.isfinite(f).all() for f in fields))
         if comm is not None:
             res["inside"] = comm.allreduce(res["inside"])
+            res["max_penetration_dx"] = comm.allreduce(res["max_penetration_dx"], op=__import__("mpi4py").MPI.MAX)
+            res["finite"] = bool(comm.allreduce(int(not res["finite"])) == 0)
         lmp.close()
         return res
 
-    def count_inside(self, xf, time):
-        """Fluid particles whose centre lies inside the plate (moved to 'time')."""
+    def count_inside(self, xf, time, depth=0.25):
+        """Fluid particles whose centre lies inside the plate (moved to 'time') by more
+        than depth*dx: past the middle between the face and the first wall-particle row
+        (at dx/2). Also sets self.max_penetration (in dx) of any fluid centre in the
+        plate's footprint."""
         a = math.radians(self.alpha)
         t = np.array([math.cos(a), math.sin(a)])
         n_in = np.array([-math.sin(a), math.cos(a)])
         edge = np.array([self.edge_x + self.Uh * time, 0.5 * self.dx - self.U * time])
         r = xf - edge
         s, h = r @ t, r @ n_in
-        return int(np.sum((s > 0) & (s < self.L) & (h > 0) & (h < self.layers * self.dx)))
+        foot = (s > 0) & (s < self.L) & (h < self.layers * self.dx)
+        self.max_penetration = float(max(0.0, h[foot].max(initial=-1e300)) / self.dx)
+        return int(np.sum(foot & (h > depth * self.dx)))
