@@ -21,7 +21,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from riemannsph import probes, theory  # noqa: E402
+from riemannsph import plots, probes, theory  # noqa: E402
 from riemannsph.checks import Check, write_report  # noqa: E402
 from riemannsph.scenes import PlateScene  # noqa: E402
 
@@ -32,32 +32,55 @@ PAPER = {"U_P_sph": 117.0, "P_max_sph_bar": 70.0, "C_P_sph": 1.03, "U_P_exp": 10
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, default=0.01)
-    ap.add_argument("--width", type=float, default=2.0)
-    ap.add_argument("--depth", type=float, default=1.0)
+    ap.add_argument("--width", type=float, default=4.0)
+    ap.add_argument("--depth", type=float, default=2.0)
     ap.add_argument("--c0", type=float, default=600.0)
+    ap.add_argument("--symmetric", action="store_true", help="a vertical wall at the left edge (fig. 10)")
+    ap.add_argument("--sensor", type=float, default=0.0, help="sensor diameter (m)")
     ap.add_argument("--out", default=str(ROOT / "out" / "plate4deg"))
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
     out = Path(a.out)
     pos = [P12] + [round(s, 4) for s in np.arange(0.04, 0.62, 0.04)]
-    sc = PlateScene(dx=a.dx, width=a.width, depth=a.depth, c0=a.c0, probes=pos, out=str(out))
-    print(f"      running the 4 deg plate, dx = {a.dx} m (progress: tail -f {out / 'log.lammps'})", flush=True)
+    comm = None
+    try:
+        from mpi4py import MPI
+        if MPI.COMM_WORLD.size > 1:
+            comm = MPI.COMM_WORLD
+    except ImportError:
+        pass
+    root = comm is None or comm.rank == 0
+    sc = PlateScene(dx=a.dx, width=a.width, depth=a.depth, c0=a.c0, probes=pos, out=str(out),
+                    left_wall=a.symmetric, sensor=a.sensor, filter_rate=1e5, snapshots=6)
+    if root:
+        print(f"      running the 4 deg plate{' (symmetric)' if a.symmetric else ''}, dx = {a.dx} m "
+              f"(progress: tail -f {out / 'log.lammps'})", flush=True)
     t0 = time.perf_counter()
-    r = sc.run()
+    r = sc.run(comm=comm)
     wall = time.perf_counter() - t0
-    t, P = probes.read_probes(out / "probes.dat")
+    if not root:
+        return 0
+    t, Pall = probes.read_probes(out / "probes.dat")
+    n = len(pos)
+    P = Pall[:, :n]                                   # point values
+    Pf = Pall[:, -n:]                                 # trailing moving average to 100 kHz
+    Ps = Pall[:, n:2 * n] if a.sensor > 0 else P      # sensor average
     tp, pk = probes.peak_times(t, P)
     row = np.array(pos[1:])
     # away from the plate ends, as the paper's Table 1
     keep = (row > 0.1) & (row < 0.55)
     up, sd = probes.propagation_speed(row[keep], tp[1:][keep])
     p12 = pk[0]
+    p12_filtered = float(Pf[:, 0].max())
+    p12_centred = float(probes.moving_average(t, P[:, 0], 1e5).max())
+    p12_sensor = float(Ps[:, 0].max())
+    ref_up = theory.wagner_up(6.0, 4.0) if a.symmetric else PAPER["U_P_sph"]
     cp = theory.cp_peak(np.mean(pk[1:][keep]), 1000.0, up)
     common = dict(wall_s=wall, particles=r["natoms"], steps=r["steps"])
     checks = [
         Check("plate4deg", "fluid particles > dx/4 inside the plate", r["inside"], 0, 0, "max",
               note=f"deepest fluid centre {r['max_penetration_dx']:.3f} dx past the face", **common),
-        Check("plate4deg", f"U_P [m/s] (fit +- {sd:.1f})", up, PAPER["U_P_sph"], 0.10, "rel", **common),
+        Check("plate4deg", f"U_P [m/s] (fit +- {sd:.1f})", up, ref_up, 0.10, "rel", **common),
     ]
     for c in checks:
         print(c.line(), flush=True)
@@ -65,7 +88,11 @@ def main(argv=None):
           f"{theory.wagner_peak_pressure(1000, 6, 4)/1e5:.1f}, water hammer rho c0 U = "
           f"{theory.water_hammer(1000, a.c0, 6)/1e5:.1f}); C_P = {cp:.2f} (paper 1.03): the peak is "
           f"not resolved at L/dx = {0.64/a.dx:.0f}", flush=True)
-    summary = dict(dx=a.dx, U_P=up, U_P_sd=sd, P12_max=p12, C_P=cp, wall=wall, **r)
+    print(f"INFO  plate4deg      P12: raw {p12/1e5:.1f} bar, filtered to 100 kHz {p12_filtered/1e5:.1f} bar "
+          f"(centred {p12_centred/1e5:.1f}), sensor {a.sensor*1e3:g} mm {p12_sensor/1e5:.1f} bar", flush=True)
+    summary = dict(dx=a.dx, symmetric=a.symmetric, width=a.width, depth=a.depth, c0=a.c0, U_P=up, U_P_sd=sd,
+                   P12_max=p12, P12_filtered=p12_filtered, P12_centred=p12_centred, P12_sensor=p12_sensor,
+                   sensor=a.sensor, C_P=cp, wall=wall, nprocs=1 if comm is None else comm.size, **r)
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
 
     import matplotlib
@@ -87,11 +114,19 @@ def main(argv=None):
     ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s")
     ax[1].set_xlabel("peak time [ms]")
     ax[1].set_ylabel("s along the plate [m]")
-    ax[1].set_title("U_P: paper SPH 117, exp. 104, Wagner 134.8 m/s")
+    ax[1].set_title("U_P: paper SPH 117, exp. 104, Wagner 134.8 m/s", fontsize=9)
     ax[1].legend()
     fig.tight_layout()
     fig.savefig(out / "plate4deg.png", dpi=110)
     print(f"plot: {out / 'plate4deg.png'}")
+    # pressure field around the spray root (largest pressure of a mid-run frame), read with MDAnalysis
+    frames = plots.read_dump(out / "snap.dump")
+    mid = frames[len(frames) // 2]
+    k = int(np.argmax(mid["c_st[1]"]))
+    plots.pressure_snapshot(mid, out / "spray_root.png", centre=mid["x"][k, :2], half=12 * a.dx,
+                            title=f"pressure near the spray root, step {mid['step']}, dx = {a.dx*1e3:g} mm")
+    tip = plots.jet_tip(frames)
+    print(f"plot: {out / 'spray_root.png'}; jet tip height at the last frame {tip[-1, 2]*1e3:.1f} mm")
     if a.report:
         write_report(checks, a.report)
     return 0 if all(c.passed for c in checks) else 1

@@ -30,6 +30,7 @@ class PlateScene:
     sensor: float = 0.0             # sensor diameter (m), 0: point values only
     filter_rate: float = 0.0        # moving-average target rate (Hz), 0: none
     t_end: float = 0.0              # 0: until the spray root has crossed the plate
+    snapshots: int = 0              # number of pressure-field dumps over the run (0: none)
     shift: bool = True
     out: str = "out/plate"
     edge_x: float = 0.0
@@ -103,12 +104,11 @@ create_atoms 2 region walls
         lmp = open_lammps(comm=comm, screen=screen, log=str(out / "log.lammps"))
         lmp.commands_string(self.commands())
         pts, edge, t, n_fluid = self.plate_particles()
-        me = 0 if comm is None else comm.rank
-        if me == 0:
-            xyz = np.column_stack([pts, np.zeros(len(pts))]).ravel().tolist()
-            lmp.create_atoms(len(pts), None, [3] * len(pts), xyz)
-        else:
-            lmp.create_atoms(0, None, [], [])
+        # every rank passes the whole list; each keeps the atoms in its sub-domain
+        xyz = np.column_stack([pts, np.zeros(len(pts))]).ravel().tolist()
+        lmp.create_atoms(len(pts), None, [3] * len(pts), xyz)
+        if lmp.get_natoms() == 0 or lmp.extract_global("natoms") < len(pts):
+            raise RuntimeError("plate particles were not created")
         probes = " ".join(f"{s:.10g}" for s in self.probes)
         opt = ""
         if self.sensor > 0:
@@ -136,6 +136,10 @@ thermo 100
 variable tnow equal time
 fix stop all halt 1 v_tnow >= {self.end_time()} error continue
 """)
+        if self.snapshots > 0:
+            dt = lmp.extract_global("dt")
+            every = max(1, int(self.end_time() / dt / self.snapshots))
+            lmp.command(f"dump snap all custom {every} {out / 'snap.dump'} id type x y z c_st[1]")
         lmp.command("run 100000000")
         res = dict(natoms=lmp.get_natoms(), steps=lmp.extract_global("ntimestep"),
                    time=lmp.extract_global("atime"))

@@ -1,0 +1,48 @@
+"""Plots and dump reading for plate scenes: pressure-field snapshots near the spray
+root and the jet tip through MDAnalysis (LAMMPS dump files with extra columns)."""
+from pathlib import Path
+
+import numpy as np
+
+
+def read_dump(path, columns=("c_st[1]",)):
+    """All frames of a LAMMPS custom dump (id type x y z + columns) through MDAnalysis.
+    Returns a list of dicts: time step, positions (n, 3) sorted by id, and the columns."""
+    import MDAnalysis as mda
+    u = mda.Universe(str(path), format="LAMMPSDUMP", additional_columns=list(columns),
+                     lammps_coordinate_convention="unscaled")
+    frames = []
+    for ts in u.trajectory:
+        frames.append(dict(step=ts.data.get("step", ts.frame), x=u.atoms.positions.astype(float).copy(),
+                           type=np.array(u.atoms.types).astype(int),
+                           **{c: np.array(ts.data[c], dtype=float).copy() for c in columns}))
+    return frames
+
+
+def jet_tip(frames, fluid_type=1):
+    """Highest fluid particle (y in 2D, z in 3D is not assumed) per frame: (step, x, y)."""
+    out = []
+    for f in frames:
+        m = f["type"] == fluid_type
+        k = np.argmax(f["x"][m, 1])
+        out.append((f["step"], f["x"][m][k, 0], f["x"][m][k, 1]))
+    return np.array(out)
+
+
+def pressure_snapshot(frame, path, centre, half=0.05, pcol="c_st[1]", title=""):
+    """Pressure field of one frame in a square window around 'centre' (e.g. the spray root)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    x = frame["x"]
+    m = (np.abs(x[:, 0] - centre[0]) < half) & (np.abs(x[:, 1] - centre[1]) < half)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    sc = ax.scatter(x[m, 0], x[m, 1], c=frame[pcol][m] / 1e5, s=6, cmap="jet")
+    fig.colorbar(sc, ax=ax, label="p [bar]")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(title or "pressure near the spray root")
+    fig.tight_layout()
+    fig.savefig(Path(path), dpi=110)
+    plt.close(fig)

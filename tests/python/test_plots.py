@@ -1,0 +1,25 @@
+"""Dump reading through MDAnalysis and the snapshot plot, on a small dump written here."""
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from riemannsph import plots  # noqa: E402
+
+
+def test_read_dump_and_jet_tip(tmp_path):
+    f = tmp_path / "d.dump"
+    with open(f, "w") as fp:
+        for step, ytip in ((0, 0.1), (10, 0.3)):
+            fp.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff pp\n"
+                     "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id type x y z c_st[1]\n"
+                     f"2 1 0.5 {ytip} 0 200.0\n1 1 0.2 0.05 0 100.0\n3 2 0.9 0.9 0 0.0\n")
+    frames = plots.read_dump(f)
+    assert len(frames) == 2
+    assert np.allclose(frames[1]["x"][:, 1], [0.05, 0.3, 0.9])           # sorted by id
+    assert np.allclose(frames[0]["c_st[1]"], [100.0, 200.0, 0.0])
+    tip = plots.jet_tip(frames)
+    assert np.allclose(tip[:, 2], [0.1, 0.3])                             # the type-2 atom is ignored
+    plots.pressure_snapshot(frames[1], tmp_path / "s.png", centre=(0.5, 0.5), half=0.5)
+    assert (tmp_path / "s.png").stat().st_size > 1000
