@@ -124,7 +124,8 @@ def main(argv=None):
     mid = frames[len(frames) // 2]
     k = int(np.argmax(mid["c_st[1]"]))
     plots.pressure_snapshot(mid, out / "spray_root.png", centre=mid["x"][k, :2], half=12 * a.dx,
-                            title=f"pressure near the spray root, step {mid['step']}, dx = {a.dx*1e3:g} mm")
+                            title=f"pressure near the spray root, frame {mid['frame']} of {len(frames)}, "
+                                  f"dx = {a.dx*1e3:g} mm")
     tip = plots.jet_tip(frames)
     print(f"plot: {out / 'spray_root.png'}; jet tip height at the last frame {tip[-1, 2]*1e3:.1f} mm")
     if a.report:

@@ -8,15 +8,30 @@ import numpy as np
 def read_dump(path, columns=("c_st[1]",)):
     """All frames of a LAMMPS custom dump (id type x y z + columns) through MDAnalysis.
     Returns a list of dicts: time step, positions (n, 3) sorted by id, and the columns."""
+    import warnings
+
     import MDAnalysis as mda
-    u = mda.Universe(str(path), format="LAMMPSDUMP", additional_columns=list(columns),
-                     lammps_coordinate_convention="unscaled")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")    # LAMMPS dumps carry no masses and no dt
+        u = mda.Universe(str(path), format="LAMMPSDUMP", additional_columns=list(columns),
+                         lammps_coordinate_convention="unscaled")
+    # MDAnalysis moves the box origin to 0: add the dump's lower box bounds back
+    lo = box_lower_bounds(path)
     frames = []
     for ts in u.trajectory:
-        frames.append(dict(step=ts.data.get("step", ts.frame), x=u.atoms.positions.astype(float).copy(),
+        frames.append(dict(step=ts.data.get("step", ts.frame), frame=ts.frame,
+                           x=u.atoms.positions.astype(float) + lo,
                            type=np.array(u.atoms.types).astype(int),
                            **{c: np.array(ts.data[c], dtype=float).copy() for c in columns}))
     return frames
+
+
+def box_lower_bounds(path):
+    with open(path) as f:
+        for line in f:
+            if line.startswith("ITEM: BOX BOUNDS"):
+                return np.array([float(next(f).split()[0]) for _ in range(3)])
+    raise ValueError(f"{path}: no BOX BOUNDS item")
 
 
 def jet_tip(frames, fluid_type=1):

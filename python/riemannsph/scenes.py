@@ -137,7 +137,7 @@ variable tnow equal time
 fix stop all halt 1 v_tnow >= {self.end_time()} error continue
 """)
         if self.snapshots > 0:
-            dt = lmp.extract_global("dt")
+            dt = 0.375 * self.layers * self.dx / self.c0     # the CFL step before the run sets it
             every = max(1, int(self.end_time() / dt / self.snapshots))
             lmp.command(f"dump snap all custom {every} {out / 'snap.dump'} id type x y z c_st[1]")
         lmp.command("run 100000000")

@@ -13,11 +13,12 @@ def test_read_dump_and_jet_tip(tmp_path):
     with open(f, "w") as fp:
         for step, ytip in ((0, 0.1), (10, 0.3)):
             fp.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff pp\n"
-                     "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id type x y z c_st[1]\n"
-                     f"2 1 0.5 {ytip} 0 200.0\n1 1 0.2 0.05 0 100.0\n3 2 0.9 0.9 0 0.0\n")
+                     "-1 1\n-2 1\n-0.5 0.5\nITEM: ATOMS id type x y z c_st[1]\n"
+                     f"2 1 0.5 {ytip} 0 200.0\n1 1 -0.2 -1.5 0 100.0\n3 2 0.9 0.9 0 0.0\n")
     frames = plots.read_dump(f)
     assert len(frames) == 2
-    assert np.allclose(frames[1]["x"][:, 1], [0.05, 0.3, 0.9])           # sorted by id
+    assert np.allclose(frames[1]["x"][:, 1], [-1.5, 0.3, 0.9])           # sorted by id, box origin kept
+    assert np.allclose(frames[1]["x"][:, 0], [-0.2, 0.5, 0.9])
     assert np.allclose(frames[0]["c_st[1]"], [100.0, 200.0, 0.0])
     tip = plots.jet_tip(frames)
     assert np.allclose(tip[:, 2], [0.1, 0.3])                             # the type-2 atom is ignored
