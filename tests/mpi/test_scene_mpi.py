@@ -1,0 +1,25 @@
+"""Under 'mpirun -np 2': a plate scene built and run through mpi4py."""
+import sys
+from pathlib import Path
+
+import numpy as np
+from mpi4py import MPI
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "python"))
+from riemannsph import probes  # noqa: E402
+from riemannsph.scenes import PlateScene  # noqa: E402
+
+
+def test_plate_scene_under_mpi(tmp_path_factory):
+    comm = MPI.COMM_WORLD
+    out = comm.bcast(str(tmp_path_factory.mktemp("plate")) if comm.rank == 0 else None)
+    sc = PlateScene(dx=0.02, width=2.0, depth=1.0, probes=[0.1, 0.2, 0.3, 0.4, 0.5], out=out)
+    r = sc.run(comm=comm)
+    assert r["finite"] and r["inside"] == 0
+    comm.Barrier()
+    t, P = probes.read_probes(Path(out) / "probes.dat")
+    assert P.shape[1] == 5 and np.isfinite(P).all()
+    tp, pk = probes.peak_times(t, P)
+    assert np.all(np.diff(tp[1:]) > 0)          # the peak travels along the plate
+    assert pk.min() > 1e5                        # every probe got wet
