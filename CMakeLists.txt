@@ -49,9 +49,10 @@ target_compile_definitions(rsph_mismatch_test PRIVATE RSPH_BUILT_FOR_LAMMPS_VERS
 
 # C++ unit tests of the header-only physics pieces
 enable_testing()
-find_package(GTest)
-find_package(Eigen3 3.3 NO_MODULE)
-if(GTest_FOUND AND Eigen3_FOUND)
+option(RSPH_UNIT_TESTS "build the C++ unit tests (needs GoogleTest and Eigen)" ON)
+if(RSPH_UNIT_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   add_executable(test_physics tests/unit/test_physics.cpp)
   target_include_directories(test_physics PRIVATE ${CMAKE_SOURCE_DIR}/src/USER-RIEMANNSPH)
   target_link_libraries(test_physics PRIVATE GTest::gtest_main Eigen3::Eigen)
