@@ -9,6 +9,8 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_rsph_integrate.h"
+#include "force.h"
+#include "pair_rsph.h"
 #include "group.h"
 #include "input.h"
 #include "memory.h"
@@ -25,7 +27,7 @@ using namespace FixConst;
 /* fix ID group rsph/body vel vx vy vz [ref x y z]
    vx, vy, vz: numbers or v_name (equal-style variables) */
 FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), ref_set(false), ref_init(false), nmax(0), xstart(nullptr)
+    Fix(lmp, narg, arg), ref_set(false), ref_init(false), pair(nullptr), nmax(0), xstart(nullptr)
 {
   vector_flag = 1;
   size_vector = 6;
@@ -34,6 +36,7 @@ FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   for (int a = 0; a < 3; a++) vvar[a] = -1, vconst[a] = vel[a] = ref[a] = ref0[a] = ref_user[a] = 0.0;
   for (int a = 0; a < 6; a++) fm[a] = 0.0;
+  accel[0] = accel[1] = accel[2] = 0.0;
   bool have_vel = false;
   int iarg = 3;
   while (iarg < narg) {
@@ -91,6 +94,16 @@ void FixRsphBody::init()
   if (any)
     error->all(FLERR, "fix rsph/body: group {} holds atoms of a non-wall type: declare the body's "
                "types with 'wall' in fix rsph/integrate", group->names[igroup]);
+  pair = dynamic_cast<PairRsph *>(force->pair_match("rsph", 1, 0));
+  if (!pair) error->all(FLERR, "fix rsph/body requires pair_style rsph");
+  // the wall types of this body: they carry its acceleration in the wall condition
+  std::vector<int> mine(atom->ntypes + 1, 0), all(atom->ntypes + 1, 0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) mine[atom->type[i]] = 1;
+  MPI_Allreduce(mine.data(), all.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
+  types.clear();
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (all[t]) types.push_back(t);
 }
 
 void FixRsphBody::setup(int vflag)
@@ -118,7 +131,10 @@ void FixRsphBody::setup(int vflag)
     for (int a = 0; a < 3; a++) ref_first[a] = ref[a];
     ref_init = true;
   }
-  begin_step();
+  evaluate(vel);    // at setup LAMMPS's clock reads t_n
+  for (int a = 0; a < 3; a++) accel[a] = 0.0;
+  if (pair)
+    for (int t : types) pair->set_wall_acceleration(t, accel);
   // body particles carry the body velocity from the start
   double **v = atom->v, **vest = atom->vest;
   for (int i = 0; i < atom->nlocal; i++)
@@ -127,17 +143,30 @@ void FixRsphBody::setup(int vflag)
   post_force(vflag);
 }
 
-void FixRsphBody::begin_step()
+// prescribed velocity now (numbers or equal-style variables of the current time)
+void FixRsphBody::evaluate(double *v)
 {
   for (int a = 0; a < 3; a++) {
     if (vvar[a] >= 0) {
       modify->clearstep_compute();
-      vel[a] = input->variable->compute_equal(vvar[a]);
+      v[a] = input->variable->compute_equal(vvar[a]);
       modify->addstep_compute(update->ntimestep + 1);
     } else
-      vel[a] = vconst[a];
+      v[a] = vconst[a];
   }
-  if (domain->dimension == 2) vel[2] = 0.0;
+  if (domain->dimension == 2) v[2] = 0.0;
+}
+
+// called from fix rsph/integrate once the step's first force evaluation is done; LAMMPS's clock
+// then reads t_{n+1}, so the velocity at the end of the step is known and the body moves with
+// constant acceleration (v_{n+1} - v_n)/dt over the step
+void FixRsphBody::begin_step()
+{
+  double vend[3];
+  evaluate(vend);
+  for (int a = 0; a < 3; a++) accel[a] = (vend[a] - vel[a]) / update->dt;
+  if (pair)
+    for (int t : types) pair->set_wall_acceleration(t, accel);
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(xstart);
@@ -152,14 +181,23 @@ void FixRsphBody::begin_step()
 
 void FixRsphBody::place(double h)
 {
+  // constant acceleration over the step (the backward difference of the prescribed velocity),
+  // so that position and velocity are those of t_n + h at every stage
   double **x = atom->x, **v = atom->v, **vest = atom->vest;
+  double vh[3], dxh[3];
+  for (int a = 0; a < 3; a++) {
+    vh[a] = vel[a] + h * accel[a];
+    dxh[a] = h * vel[a] + 0.5 * h * h * accel[a];
+  }
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)
       for (int a = 0; a < 3; a++) {
-        x[i][a] = xstart[i][a] + h * vel[a];
-        v[i][a] = vest[i][a] = vel[a];
+        x[i][a] = xstart[i][a] + dxh[a];
+        v[i][a] = vest[i][a] = vh[a];
       }
-  for (int a = 0; a < 3; a++) ref[a] = ref0[a] + h * vel[a];
+  for (int a = 0; a < 3; a++) ref[a] = ref0[a] + dxh[a];
+  if (h == update->dt)    // end of the step: the velocity of t_{n+1}
+    for (int a = 0; a < 3; a++) vel[a] = vh[a];
 }
 
 // hydrodynamic force and moment at the start of the step (LAMMPS's own force evaluation)

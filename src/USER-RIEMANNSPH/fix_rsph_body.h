@@ -20,6 +20,7 @@ FixStyle(rsph/body,FixRsphBody);
 #include "fix.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -36,8 +37,9 @@ class FixRsphBody : public Fix {
   void restart(char *) override;
 
   // called by fix rsph/integrate within each step
-  void begin_step();         // remember the positions at t_n, evaluate the velocity
+  void begin_step();         // positions at t_n, acceleration over the step
   void place(double h);      // move to t_n + h
+  void evaluate(double *v);  // prescribed velocity at LAMMPS's current time
   const double *velocity() const { return vel; }
   // displacement of the body since its first setup (probes ride on it)
   void displacement(double *d) const
@@ -51,6 +53,9 @@ class FixRsphBody : public Fix {
   double vconst[3], vel[3];
   double ref[3], ref0[3], ref_user[3], ref_first[3];    // moment reference now, at t_n, as given
   bool ref_set, ref_init;
+  double accel[3];
+  class PairRsph *pair;
+  std::vector<int> types;    // the wall types of this body
   double fm[6];
   int nmax;
   double **xstart;

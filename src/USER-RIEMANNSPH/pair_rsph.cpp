@@ -172,6 +172,7 @@ void PairRsph::init_style()
   if (fsh.size() > 1) error->all(FLERR, "Only one fix rsph/shift may be defined");
   fshift = fsh.empty() ? nullptr : dynamic_cast<FixRsphShift *>(fsh[0]);
   wall = fint->wall_flags();
+  if ((int) wall_accel.size() != 3 * (atom->ntypes + 1)) wall_accel.assign(3 * (atom->ntypes + 1), 0.0);
 
   const int d = domain->dimension;
   nacc = nacc_for(d);
@@ -179,6 +180,11 @@ void PairRsph::init_style()
   comm_forward = ngrad + 3;
   comm_reverse = nacc;
   neighbor->add_request(this);
+}
+
+void PairRsph::set_wall_acceleration(int itype, const double *a)
+{
+  for (int c = 0; c < 3; c++) wall_accel[3 * itype + c] = a[c];
 }
 
 double PairRsph::init_one(int i, int j)
@@ -326,8 +332,9 @@ template <int DIM, int NEWTON> void PairRsph::pass1()
         // wall: hydrostatic continuation of the fluid density (as in pass 2)
         const int k = wi ? j : i;
         const double sg = wi ? -1.0 : 1.0;
+        const double *aw = &wall_accel[3 * (wi ? itype : jtype)];
         double hyd = 0.0;
-        for (int a = 0; a < DIM; a++) hyd += grav[a] * sg * d[a];
+        for (int a = 0; a < DIM; a++) hyd += (grav[a] - aw[a]) * sg * d[a];
         drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
       } else {
         drho = rho[j] - rhoi;
@@ -488,11 +495,12 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
         const int k = wi ? j : i, w = wi ? i : j;
         const double sgn = wi ? -1.0 : 1.0;    // d and g as seen from k
         const double *nk = grad[k] + GW;
+        const double *aw = &wall_accel[3 * type[w]];
         double uk = 0.0, uw = 0.0, hyd = 0.0, div = 0.0;
         for (int a = 0; a < DIM; a++) {
           uk += v[k][a] * nk[a];
           uw += v[w][a] * nk[a];
-          hyd += grav[a] * sgn * d[a];                 // g . (x_w - x_k)
+          hyd += (grav[a] - aw[a]) * sgn * d[a];       // (g - a_w) . (x_w - x_k)
           div += (v0[w][a] - v0[k][a]) * sgn * g[a];   // (v0_w - v0_k) . grad_k W
         }
         const double rk = rho[k], ck = csnd[k];

@@ -52,6 +52,10 @@ class PairRsph : public Pair {
   double **gradc;    // grad C = sum_j grad_i W_ij V_j
   double **normal;   // renormalised -L grad C, points out of the fluid
 
+  // acceleration of the walls of a type (set by fix rsph/body): the mirrored pressure is
+  // continued into the wall with g - a_w
+  void set_wall_acceleration(int itype, const double *a);
+
  protected:
   RiemannSPH::Limiter limiter;
   class FixRsphIntegrate *fint;
@@ -63,6 +67,7 @@ class PairRsph : public Pair {
   double **grad;          // grad rho (d) then grad v (d*d, row a = component of v)
   int nacc, ngrad, commstage;
   const int *wall;
+  std::vector<double> wall_accel;    // 3 per type
   std::vector<int> cjlist, cjstart;    // pairs inside the cutoff, written by pass 1
 
   void allocate();

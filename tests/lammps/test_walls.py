@@ -63,3 +63,67 @@ run 0
     assert abs(v[behind].mean() / U - 1) < 0.03
     assert np.abs(p[ahead]).max() < 0.05 * p_hammer     # still water ahead of the front
     assert x[water].min() > xp                         # nothing through the moving wall
+
+
+def test_accelerating_tank_carries_its_acceleration(lmp):
+    """A tank (fix rsph/body, v = a t) accelerating upwards at a = g: the water rests in the tank
+    frame under g + a, so the floor pressure is rho (g + a) H; the wall condition continues the
+    pressure into the wall with g - a_w."""
+    g, a, H, dx = 9.81, 9.81, 1.0, 0.05
+    c0 = 20 * (2 * g * H) ** 0.5
+    lmp.commands_string(f"""
+units si
+dimension 2
+boundary f f p
+atom_style rsph
+atom_modify map array
+lattice sq {dx} origin 0.5 0.5 0
+region box block -5 25 -5 40 -0.5 0.5
+create_box 2 box
+region water block 0 20 0 20 -0.5 0.5
+region outer block -4 24 -4 24 -0.5 0.5
+region inner block 0 20 0 INF INF INF side out
+region walls intersect 2 outer inner
+create_atoms 1 region water
+create_atoms 2 region walls
+group water type 1
+group tank type 2
+variable rhoh atom 1000*(1+7*{g + a}*({H}-y)/({c0}^2))^(1/7)
+set group water sph/rho v_rhoh
+set group tank sph/rho 1000
+set group all volume {dx * dx}
+pair_style rsph
+pair_coeff * * {dx}
+neighbor {0.3 * dx} bin
+neigh_modify exclude type 2 2
+variable vy equal {a}*time
+fix int all rsph/integrate eos 1 1000 {c0} 7 0 wall 2 gravity 0 -{g} 0
+fix tank tank rsph/body vel 0 v_vy 0
+compute st water rsph/atom
+run 0
+""")
+    lmp.command("run 150")
+    vr, pf, sl, de = [], [], [], []
+    for _ in range(20):                                 # average over the acoustic oscillation
+        lmp.command("run 10")
+        n = lmp.extract_global("nlocal")
+        t = np.array(lmp.numpy.extract_atom("type")[:n])
+        y = np.array(lmp.numpy.extract_atom("x")[:n, 1])
+        vy = np.array(lmp.numpy.extract_atom("v")[:n, 1])
+        p = lmp.numpy.extract_compute("st", 1, 2)[:n, 0]
+        time = lmp.extract_global("atime")
+        floor = 0.5 * a * time * time                   # the floor face moved with the tank
+        w = t == 1
+        bottom = w & (y - floor < dx)
+        bulk = w & (y - floor > 3 * dx) & (y - floor < H - 3 * dx)
+        fit = np.polyfit(y[bulk] - floor, p[bulk], 1)
+        vr.append(np.mean(vy[w]) / (a * time))
+        pf.append(np.mean(p[bottom] + 1000 * (g + a) * (y[bottom] - floor)) / (1000 * (g + a) * H))
+        sl.append(-fit[0] / (1000 * (g + a)))
+        de.append(np.mean(p[bottom] - np.polyval(fit, y[bottom] - floor)) / (1000 * (g + a) * H))
+    vr, pf, sl, de = map(np.mean, (vr, pf, sl, de))
+    # measured: floor 1.0017 with the wall acceleration in the wall condition, 1.021 without
+    assert abs(vr - 1) < 0.005, vr                      # the water moves with the tank
+    assert abs(pf - 1) < 0.01, pf                       # floor pressure rho (g + a) H
+    assert abs(sl - 1) < 0.02, sl                       # hydrostatic gradient of g + a (1.011)
+    assert abs(de) < 0.02, de                           # bottom row against the bulk fit (-0.0095)
