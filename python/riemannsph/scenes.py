@@ -34,10 +34,14 @@ class PlateScene:
     shift: bool = True
     out: str = "out/plate"
     edge_x: float = 0.0
+    dim: int = 2                    # 3: a plate of width 'span' across a tank 'length' long in z
+    span: float = 0.5               # plate width in z (3D)
+    length: float = 1.0             # tank extent in z (3D)
+    probes_w: list = field(default_factory=list)   # 3D: lateral probe positions (default 0)
 
     @property
     def layers(self):
-        return 4                    # wall and plate thickness in particles (R/dx in 2D)
+        return 4 if self.dim == 2 else 3    # wall and plate thickness in particles (R/dx)
 
     def plate_particles(self):
         """Plate particles in 2D: the wetted face is the lower face, through the left edge."""
@@ -48,7 +52,12 @@ class PlateScene:
         ns = int(round(self.L / self.dx))
         pts = [edge + (i + 0.5) * self.dx * t + (k + 0.5) * self.dx * n_in
                for i in range(ns) for k in range(self.layers)]
-        return np.array(pts), edge, t, np.array([math.sin(a), -math.cos(a)])
+        pts = np.array(pts)
+        if self.dim == 3:    # repeat across the span, centred on z = 0
+            nz = int(round(self.span / self.dx))
+            z = (np.arange(nz) + 0.5) * self.dx - 0.5 * self.span
+            pts = np.array([[p[0], p[1], zz] for zz in z for p in pts])
+        return pts, edge, t, np.array([math.sin(a), -math.cos(a)])
 
     def end_time(self):
         if self.t_end > 0:
@@ -62,30 +71,40 @@ class PlateScene:
         xl, xr = -W / 2, W / 2
         m = (nw + 1) * dx
         top = 0.5 * dx + self.L * math.sin(math.radians(self.alpha)) + 2 * nw * dx
+        if self.dim == 2:
+            zbox, zin, zout, zw, lat, bnd = "-0.5 0.5", "INF INF", "INF INF", "INF INF", "sq", "f f p"
+        else:
+            zl = self.length / 2
+            zbox = f"{-zl - m} {zl + m}"
+            zin, zout, zw = f"{-zl} {zl}", f"{-zl - nw * dx} {zl + nw * dx}", f"{-zl} {zl}"
+            lat, bnd = "sc", "f f f"
         lines = f"""
 units si
-dimension 2
-boundary f f p
+dimension {self.dim}
+boundary {bnd}
 atom_style rsph
 atom_modify map array
-region box block {xl - m} {xr + m} {-D - m} {top + self.U * self.end_time() + m} -0.5 0.5 units box
+region box block {xl - m} {xr + m} {-D - m} {top + self.U * self.end_time() + m} {zbox} units box
 create_box 3 box
-lattice sq {dx} origin 0.5 0.5 0
-region water block {xl} {xr} {-D} 0 INF INF units box
-region outer block {xl - nw * dx} {xr + nw * dx} {-D - nw * dx} {0.5 * dx} INF INF units box
-region inner block {xl} {xr} {-D} INF INF INF units box side out
+lattice {lat} {dx} origin 0.5 0.5 {0.5 if self.dim == 3 else 0}
+region water block {xl} {xr} {-D} 0 {zin} units box
+region outer block {xl - nw * dx} {xr + nw * dx} {-D - nw * dx} {0.5 * dx} {zout} units box
+region inner block {xl} {xr} {-D} INF {zw} units box side out
 region walls intersect 2 outer inner
 create_atoms 1 region water
 create_atoms 2 region walls
 """
         if self.left_wall:
-            lines += f"region symwall block {self.edge_x - nw * dx} {self.edge_x} {-D} {0.5 * dx} INF INF units box\n"
+            lines += (f"region symwall block {self.edge_x - nw * dx} {self.edge_x} {-D} {0.5 * dx} "
+                      f"{'INF INF' if self.dim == 2 else zin} units box\n")
             lines += "delete_atoms region symwall\n"
             lines += "create_atoms 2 region symwall\n"
         return lines
 
     def check_geometry(self):
         pts = self.plate_particles()[0]
+        if self.dim == 3 and self.span > self.length:
+            raise ValueError(f"the plate span {self.span} m is wider than the tank ({self.length} m in z)")
         if pts[:, 0].min() < -self.width / 2 or pts[:, 0].max() > self.width / 2:
             raise ValueError(f"the plate spans x = [{pts[:, 0].min():.4g}, {pts[:, 0].max():.4g}] m, "
                              f"outside the tank [{-self.width / 2:.4g}, {self.width / 2:.4g}] m: "
@@ -105,11 +124,15 @@ create_atoms 2 region walls
         lmp.commands_string(self.commands())
         pts, edge, t, n_fluid = self.plate_particles()
         # every rank passes the whole list; each keeps the atoms in its sub-domain
-        xyz = np.column_stack([pts, np.zeros(len(pts))]).ravel().tolist()
+        xyz = (pts if self.dim == 3 else np.column_stack([pts, np.zeros(len(pts))])).ravel().tolist()
         lmp.create_atoms(len(pts), None, [3] * len(pts), xyz)
         if lmp.get_natoms() == 0 or lmp.extract_global("natoms") < len(pts):
             raise RuntimeError("plate particles were not created")
-        probes = " ".join(f"{s:.10g}" for s in self.probes)
+        if self.dim == 2:
+            probes = " ".join(f"{s:.10g}" for s in self.probes)
+        else:
+            ws = self.probes_w or [0.0] * len(self.probes)
+            probes = " ".join(f"{s:.10g} {w:.10g}" for s, w in zip(self.probes, ws))
         opt = ""
         if self.sensor > 0:
             opt += f" diameter {self.sensor}"
@@ -119,7 +142,7 @@ create_atoms 2 region walls
 group water type 1
 group plate type 3
 set group all sph/rho {self.rho0}
-set group all volume {self.dx ** 2}
+set group all volume {self.dx ** self.dim}
 pair_style rsph
 pair_coeff * * {self.dx}
 neighbor {0.3 * self.dx} bin
@@ -127,7 +150,7 @@ neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude
 fix int all rsph/integrate eos 1 {self.rho0} {self.c0} 7 0 wall 2*3
 {"fix shift water rsph/shift uref " + str(self.U) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
-fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
+fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
 compute st water rsph/atom
 compute pmax water reduce max c_st[1]
 fix pmax all print 1 "$(time:%.10g) $(c_pmax:%.10g) $(f_int[1]:%.17g)" file {out / 'pmax.dat'} screen no title "# time max_p fluid_mass"
@@ -144,7 +167,7 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
         res = dict(natoms=lmp.get_natoms(), steps=lmp.extract_global("ntimestep"),
                    time=lmp.extract_global("atime"))
         n = lmp.extract_global("nlocal")
-        x = np.array(lmp.numpy.extract_atom("x")[:n, :2])
+        x = np.array(lmp.numpy.extract_atom("x")[:n, :3])
         typ = np.array(lmp.numpy.extract_atom("type")[:n])
         res["inside"] = self.count_inside(x[typ == 1], res["time"])
         res["max_penetration_dx"] = self.max_penetration
@@ -166,8 +189,10 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
         t = np.array([math.cos(a), math.sin(a)])
         n_in = np.array([-math.sin(a), math.cos(a)])
         edge = np.array([self.edge_x + self.Uh * time, 0.5 * self.dx - self.U * time])
-        r = xf - edge
+        r = xf[:, :2] - edge
         s, h = r @ t, r @ n_in
         foot = (s > 0) & (s < self.L) & (h < self.layers * self.dx)
+        if self.dim == 3:
+            foot &= np.abs(xf[:, 2]) < 0.5 * self.span
         self.max_penetration = float(max(0.0, h[foot].max(initial=-1e300)) / self.dx)
         return int(np.sum(foot & (h > depth * self.dx)))
