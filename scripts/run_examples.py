@@ -2,12 +2,13 @@
 
     python scripts/run_examples.py [name ...]
 """
-import importlib.util
 import json
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+from riemannsph.runner import load_example  # noqa: E402
 REPORT = ROOT / "out" / "examples.json"
 EXAMPLES = {                       # name: arguments of its run.py at CI size
     "hydrostatic": [],
@@ -17,13 +18,6 @@ EXAMPLES = {                       # name: arguments of its run.py at CI size
 }
 
 
-def load(name):
-    spec = importlib.util.spec_from_file_location(f"example_{name}", ROOT / "examples" / name / "run.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
 def main(argv):
     names = argv or list(EXAMPLES)
     if REPORT.exists() and not argv:
@@ -31,7 +25,7 @@ def main(argv):
     status = 0
     for name in names:
         print(f"== {name}", flush=True)
-        status |= load(name).main(EXAMPLES[name] + ["--report", str(REPORT)])
+        status |= load_example(name).main(EXAMPLES[name] + ["--report", str(REPORT)])
     rows = json.loads(REPORT.read_text())["checks"]
     npass = sum(r["pass"] for r in rows)
     print(f"\n{npass} passed, {len(rows) - npass} failed  (written {REPORT})")

@@ -58,3 +58,13 @@ def run_input(path, variables=None, comm=None, screen=False, log=None, pre=()):
     finally:
         os.chdir(cwd)
     return lmp
+
+
+def load_example(name):
+    """The run.py module of examples/<name> (each has main(argv) -> exit status)."""
+    import importlib.util
+    path = repo_root() / "examples" / name / "run.py"
+    spec = importlib.util.spec_from_file_location(f"riemannsph_example_{name}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod

@@ -200,16 +200,7 @@ void FixRsphIntegrate::setup(int /*vflag*/)
   }
   const double limit = cfl_limit_dt();
   if (adaptive) {
-    double dt = limit;
-    if (dtmax > 0.0) dt = MIN(dt, dtmax);
-    if (dt != update->dt) {
-      update->update_time();
-      update->dt = dt;
-      update->dt_default = 0;
-      if (force->pair) force->pair->reset_dt();
-      for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
-      output->reset_dt();
-    }
+    set_timestep(limit);
   } else if (update->dt > limit * (1.0 + 1e-12)) {
     error->all(FLERR,
                "fix rsph/integrate: timestep {:.6g} is above the acoustic CFL limit {:.6g} "
@@ -359,6 +350,12 @@ void FixRsphIntegrate::end_of_step()
                  update->ntimestep, update->dt, limit);
     return;
   }
+  set_timestep(limit);
+}
+
+// the CFL step (bounded by dtmax), told to every class that depends on dt, as fix dt/reset does
+void FixRsphIntegrate::set_timestep(double limit)
+{
   double dt = limit;
   if (dtmax > 0.0) dt = MIN(dt, dtmax);
   if (dt == update->dt) return;

@@ -63,6 +63,7 @@ class FixRsphIntegrate : public Fix {
   void set_stage(double a);
   void stage_force();
   void update_primitives(int i);
+  void set_timestep(double limit);
 };
 
 }    // namespace LAMMPS_NS

@@ -1,14 +1,5 @@
 """The validated examples at reduced size: they fail if the physics breaks."""
-import importlib.util
-
-from conftest import ROOT
-
-
-def load(name):
-    spec = importlib.util.spec_from_file_location(f"ex_{name}", ROOT / "examples" / name / "run.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+from riemannsph.runner import load_example as load
 
 
 def test_hydrostatic_coarse(tmp_path):
