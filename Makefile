@@ -22,7 +22,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export RSPH_LMP = $(LMP)
 export PYTHONDONTWRITEBYTECODE = 1
 
-.PHONY: all setup build test examples bench stress clean _flagship _test _examples _bench _stress
+.PHONY: all setup build test examples bench stress plate-study clean _flagship _test _examples _bench _stress
 
 all: setup
 	@$(MAKE) --no-print-directory _flagship
@@ -68,6 +68,12 @@ stress: setup
 
 _stress: build/riemannsphplugin.so
 	$(PY) scripts/stress.py
+
+# the 4-degree plate: tank, resolution and sound-speed study on 2 ranks (about 20 minutes here)
+plate-study: setup
+	@$(MAKE) --no-print-directory build/riemannsphplugin.so
+	PY=$(PY) bash examples/plate4deg/study.sh
+	$(PY) examples/plate4deg/study_report.py
 
 clean:
 	rm -rf build out
