@@ -51,10 +51,11 @@ def run_input(path, variables=None, comm=None, screen=False, log=None, pre=()):
     variables["plugin_loaded"] = 1    # the input's own 'plugin load' is skipped
     for k, v in variables.items():
         lmp.command(f'variable {k} index "{v}"')
+    path = Path(path).resolve()    # before the chdir: a relative path is relative to the caller
     cwd = os.getcwd()
     try:
-        os.chdir(Path(path).resolve().parent)
-        lmp.file(str(Path(path).resolve()))
+        os.chdir(path.parent)
+        lmp.file(str(path))
     finally:
         os.chdir(cwd)
     return lmp
