@@ -69,7 +69,7 @@ stress: setup
 _stress: build/riemannsphplugin.so
 	$(PY) scripts/stress.py
 
-# the 4-degree plate: tank, resolution and sound-speed study on 2 ranks (about 20 minutes here)
+# the 4-degree plate: tank, resolution and sound-speed study on 2 ranks (about 1.5 hours here)
 plate-study: setup
 	@$(MAKE) --no-print-directory build/riemannsphplugin.so
 	PY=$(PY) bash examples/plate4deg/study.sh

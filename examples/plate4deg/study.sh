@@ -15,3 +15,5 @@ run asym_dx10_tank6x3 --dx 0.01 --width 6 --depth 3 --sensor 0.0038
 run sym_dx10_tank6x3 --dx 0.01 --width 6 --depth 3 --symmetric --sensor 0.0038
 run asym_dx5_tank6x3 --dx 0.005 --width 6 --depth 3 --sensor 0.0038
 run asym_dx10_tank6x3_c247U --dx 0.01 --width 6 --depth 3 --c0 1482 --sensor 0.0038
+# the finest uniform run that fits in about an hour here (4 m x 2 m: equal to 6 m x 3 m at 10 mm)
+run asym_dx2.5_tank4x2 --dx 0.0025 --width 4 --depth 2 --sensor 0.0038
