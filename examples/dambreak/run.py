@@ -21,7 +21,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "python"))
 from riemannsph import run_input  # noqa: E402
-from riemannsph.checks import Check, write_report  # noqa: E402
+from riemannsph.checks import Check, finish  # noqa: E402
 
 REF = json.loads((HERE / "reference.json").read_text())
 TMAX = 3.0
@@ -136,9 +136,7 @@ def main(argv=None):
              for r in runs], indent=1))
     plot(runs, out / ("dambreak_convergence.png" if len(runs) > 1 else "dambreak_front.png"))
     print(f"plot: {out / ('dambreak_convergence.png' if len(runs) > 1 else 'dambreak_front.png')}")
-    if args.report:
-        write_report(checks, args.report)
-    return 0 if all(c.passed for c in checks) else 1
+    return finish(checks, args.report)
 
 
 if __name__ == "__main__":

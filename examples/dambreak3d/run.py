@@ -12,7 +12,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(ROOT / "examples" / "dambreak"))
 from riemannsph import run_input  # noqa: E402
-from riemannsph.checks import Check, write_report  # noqa: E402
+from riemannsph.checks import Check, finish  # noqa: E402
 import run as dambreak2d  # noqa: E402
 
 
@@ -73,9 +73,7 @@ def main(argv=None):
         print(c.line(), flush=True)
     plot(r2, r3, args.nx, out / "dambreak3d_front.png")
     print(f"plot: {out / 'dambreak3d_front.png'}")
-    if args.report:
-        write_report(checks, args.report)
-    return 0 if all(c.passed for c in checks) else 1
+    return finish(checks, args.report)
 
 
 if __name__ == "__main__":

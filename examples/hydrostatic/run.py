@@ -12,7 +12,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import run_input  # noqa: E402
-from riemannsph.checks import Check, write_report  # noqa: E402
+from riemannsph.checks import Check, finish  # noqa: E402
 
 RHO0, G, H, W = 1000.0, 9.81, 1.0, 1.0
 
@@ -67,9 +67,7 @@ def main(argv=None):
     fig.tight_layout()
     fig.savefig(out / "hydrostatic.png", dpi=110)
     print(f"plot: {out / 'hydrostatic.png'}")
-    if a.report:
-        write_report(checks, a.report)
-    return 0 if all(c.passed for c in checks) else 1
+    return finish(checks, a.report)
 
 
 if __name__ == "__main__":

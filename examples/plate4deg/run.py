@@ -22,7 +22,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import plots, probes, theory  # noqa: E402
-from riemannsph.checks import Check, write_report  # noqa: E402
+from riemannsph.checks import Check, finish  # noqa: E402
 from riemannsph.scenes import PlateScene  # noqa: E402
 
 P12 = 0.236
@@ -128,9 +128,7 @@ def main(argv=None):
                                   f"dx = {a.dx*1e3:g} mm")
     tip = plots.jet_tip(frames)
     print(f"plot: {out / 'spray_root.png'}; jet tip height at the last frame {tip[-1, 2]*1e3:.1f} mm")
-    if a.report:
-        write_report(checks, a.report)
-    return 0 if all(c.passed for c in checks) else 1
+    return finish(checks, a.report)
 
 
 if __name__ == "__main__":

@@ -66,3 +66,10 @@ def write_report(checks, path):
     rows = old + [{("pass" if k == "passed" else k): v for k, v in asdict(c).items()} for c in checks]
     path.write_text(json.dumps({"checks": rows}, indent=1))
     return rows
+
+
+def finish(checks, report):
+    """Write the report (if a path is given) and return the exit status of the example."""
+    if report:
+        write_report(checks, report)
+    return 0 if all(c.passed for c in checks) else 1

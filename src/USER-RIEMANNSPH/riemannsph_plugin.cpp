@@ -28,26 +28,11 @@ using namespace LAMMPS_NS;
 #endif
 
 static AtomVec *avec_rsph_creator(LAMMPS *lmp) { return new AtomVecRsph(lmp); }
-static Compute *compute_atom_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new ComputeRsphAtom(lmp, argc, argv);
-}
-static Fix *fix_body_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new FixRsphBody(lmp, argc, argv);
-}
-static Fix *fix_probe_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new FixRsphProbe(lmp, argc, argv);
-}
 static Pair *pair_rsph_creator(LAMMPS *lmp) { return new PairRsph(lmp); }
-static Fix *fix_integrate_creator(LAMMPS *lmp, int argc, char **argv)
+// fixes and computes share one creator signature
+template <class T> static T *creator2(LAMMPS *lmp, int argc, char **argv)
 {
-  return new FixRsphIntegrate(lmp, argc, argv);
-}
-static Fix *fix_shift_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new FixRsphShift(lmp, argc, argv);
+  return new T(lmp, argc, argv);
 }
 
 extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmpptr, void *handle,
@@ -76,30 +61,20 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_rsph_creator;
   (*reg)(&plugin, lmp);
 
-  plugin.style = "fix";
-  plugin.name = "rsph/integrate";
-  plugin.info = "Riemann-ALE SPH time integration and EOS";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_integrate_creator;
-  (*reg)(&plugin, lmp);
-
-  plugin.name = "rsph/shift";
-  plugin.info = "Riemann-ALE SPH particle shifting (ALE transport velocity)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_shift_creator;
-  (*reg)(&plugin, lmp);
-
-  plugin.name = "rsph/body";
-  plugin.info = "Riemann-ALE SPH rigid body with prescribed motion";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_body_creator;
-  (*reg)(&plugin, lmp);
-
-  plugin.name = "rsph/probe";
-  plugin.info = "Riemann-ALE SPH pressure probes on a body";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_probe_creator;
-  (*reg)(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "rsph/atom";
-  plugin.info = "Riemann-ALE SPH per-atom pressure, free-surface indicator, sound speed";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_atom_creator;
-  (*reg)(&plugin, lmp);
+  auto add = [&](const char *style, const char *name, const char *info, void *creator) {
+    plugin.style = style;
+    plugin.name = name;
+    plugin.info = info;
+    plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
+    (*reg)(&plugin, lmp);
+  };
+  add("fix", "rsph/integrate", "Riemann-ALE SPH time integration and EOS",
+      (void *) &creator2<FixRsphIntegrate>);
+  add("fix", "rsph/shift", "Riemann-ALE SPH particle shifting (ALE transport velocity)",
+      (void *) &creator2<FixRsphShift>);
+  add("fix", "rsph/body", "Riemann-ALE SPH rigid body with prescribed motion",
+      (void *) &creator2<FixRsphBody>);
+  add("fix", "rsph/probe", "Riemann-ALE SPH pressure probes on a body", (void *) &creator2<FixRsphProbe>);
+  add("compute", "rsph/atom", "Riemann-ALE SPH per-atom pressure, free-surface indicator, sound speed",
+      (void *) &creator2<ComputeRsphAtom>);
 }
