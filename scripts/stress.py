@@ -21,7 +21,7 @@ OUT = ROOT / "out" / "stress"
 
 
 def plate_case(name, **kw):
-    sc = PlateScene(out=str(OUT / name), probes=[0.1, 0.236, 0.4], **kw)
+    sc = PlateScene(out=str(OUT / name), probes=[0.1, 0.236, 0.4], track_pmax=True, **kw)
     t0 = time.perf_counter()
     r = sc.run()
     wall = time.perf_counter() - t0

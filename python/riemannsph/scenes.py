@@ -31,6 +31,7 @@ class PlateScene:
     filter_rate: float = 0.0        # moving-average target rate (Hz), 0: none
     t_end: float = 0.0              # 0: until the spray root has crossed the plate
     snapshots: int = 0              # number of pressure-field dumps over the run (0: none)
+    track_pmax: bool = False        # write the largest fluid pressure and the mass every step
     shift: bool = True
     out: str = "out/plate"
     edge_x: float = 0.0
@@ -101,6 +102,15 @@ create_atoms 2 region walls
             lines += "create_atoms 2 region symwall\n"
         return lines
 
+    def pmax_commands(self, out):
+        """Per-step record of the largest fluid pressure and the fluid mass (stress suite only:
+        it costs a reduction every step)."""
+        if not self.track_pmax:
+            return ""
+        return ("compute pmax water reduce max c_st[1]\n"
+                f'fix pmax all print 1 "$(time:%.10g) $(c_pmax:%.10g) $(f_int[1]:%.17g)" '
+                f"file {out / 'pmax.dat'} screen no title \"# time max_p fluid_mass\"")
+
     def check_geometry(self):
         pts = self.plate_particles()[0]
         if self.dim == 3 and self.span > self.length:
@@ -152,9 +162,8 @@ fix int all rsph/integrate eos 1 {self.rho0} {self.c0} 7 0 wall 2*3
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
 compute st water rsph/atom
-compute pmax water reduce max c_st[1]
-fix pmax all print 1 "$(time:%.10g) $(c_pmax:%.10g) $(f_int[1]:%.17g)" file {out / 'pmax.dat'} screen no title "# time max_p fluid_mass"
-thermo_style custom step time dt f_body[2] c_pmax f_int[1] cpu
+{self.pmax_commands(out)}
+thermo_style custom step time dt f_body[2] f_int[1] cpu
 thermo 100
 variable tnow equal time
 fix stop all halt 1 v_tnow >= {self.end_time()} error continue

@@ -30,11 +30,8 @@ ComputeRsphAtom::~ComputeRsphAtom()
 
 void ComputeRsphAtom::init()
 {
-  pair = dynamic_cast<PairRsph *>(force->pair_match("rsph", 1, 0));
-  if (!pair) error->all(FLERR, "compute rsph/atom requires pair_style rsph");
-  auto f = modify->get_fix_by_style("^rsph/integrate$");
-  if (f.size() != 1) error->all(FLERR, "compute rsph/atom requires fix rsph/integrate");
-  fint = dynamic_cast<FixRsphIntegrate *>(f[0]);
+  pair = PairRsph::find(lmp, "compute rsph/atom");
+  fint = FixRsphIntegrate::find(lmp, "compute rsph/atom");
 }
 
 void ComputeRsphAtom::compute_peratom()

@@ -83,9 +83,7 @@ void FixRsphBody::init()
     if (!input->variable->equalstyle(vvar[a]))
       error->all(FLERR, "fix rsph/body: velocity variable v_{} must be equal-style", vstr[a]);
   }
-  auto fints = modify->get_fix_by_style("^rsph/integrate$");
-  if (fints.size() != 1) error->all(FLERR, "fix rsph/body requires one fix rsph/integrate");
-  auto fint = dynamic_cast<FixRsphIntegrate *>(fints[0]);
+  auto fint = FixRsphIntegrate::find(lmp, "fix rsph/body");
   int bad = 0;
   for (int i = 0; i < atom->nlocal; i++)
     if ((atom->mask[i] & groupbit) && !fint->is_wall(atom->type[i])) bad = 1;
@@ -94,8 +92,7 @@ void FixRsphBody::init()
   if (any)
     error->all(FLERR, "fix rsph/body: group {} holds atoms of a non-wall type: declare the body's "
                "types with 'wall' in fix rsph/integrate", group->names[igroup]);
-  pair = dynamic_cast<PairRsph *>(force->pair_match("rsph", 1, 0));
-  if (!pair) error->all(FLERR, "fix rsph/body requires pair_style rsph");
+  pair = PairRsph::find(lmp, "fix rsph/body");
   // the wall types of this body: they carry its acceleration in the wall condition
   std::vector<int> mine(atom->ntypes + 1, 0), all(atom->ntypes + 1, 0);
   for (int i = 0; i < atom->nlocal; i++)

@@ -156,6 +156,15 @@ void FixRsphIntegrate::init()
                all, all, all);
 }
 
+FixRsphIntegrate *FixRsphIntegrate::find(LAMMPS *lmp, const std::string &who)
+{
+  auto fints = lmp->modify->get_fix_by_style("^rsph/integrate$");
+  if (fints.size() != 1)
+    lmp->error->all(FLERR, "{} requires exactly one fix rsph/integrate (it defines the EOS of each "
+                    "atom type), found {}", who, fints.size());
+  return dynamic_cast<FixRsphIntegrate *>(fints[0]);
+}
+
 bool FixRsphIntegrate::integrated(int i) const
 {
   return (atom->mask[i] & groupbit) && !wall_[atom->type[i]];

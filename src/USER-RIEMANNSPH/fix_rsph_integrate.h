@@ -19,6 +19,7 @@ FixStyle(rsph/integrate,FixRsphIntegrate);
 #include "fix.h"
 #include "rsph_eos.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -41,6 +42,8 @@ class FixRsphIntegrate : public Fix {
   const int *wall_flags() const { return wall_.data(); }
   double gravity[3];
   double cfl_limit_dt();    // largest stable dt now (collective)
+  // the one fix rsph/integrate of this LAMMPS; an error naming 'who' otherwise
+  static FixRsphIntegrate *find(class LAMMPS *lmp, const std::string &who);
 
  private:
   enum Scheme { EULER, RK2, RK4 };

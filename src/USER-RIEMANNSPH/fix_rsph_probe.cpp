@@ -158,11 +158,8 @@ void FixRsphProbe::init()
   auto f = modify->get_fix_by_id(bodyid);
   body = dynamic_cast<FixRsphBody *>(f);
   if (!body) error->all(FLERR, "fix rsph/probe: body {} is not a fix rsph/body", bodyid);
-  pair = dynamic_cast<PairRsph *>(force->pair_match("rsph", 1, 0));
-  if (!pair) error->all(FLERR, "fix rsph/probe requires pair_style rsph");
-  auto fints = modify->get_fix_by_style("^rsph/integrate$");
-  if (fints.size() != 1) error->all(FLERR, "fix rsph/probe requires one fix rsph/integrate");
-  fint = dynamic_cast<FixRsphIntegrate *>(fints[0]);
+  pair = PairRsph::find(lmp, "fix rsph/probe");
+  fint = FixRsphIntegrate::find(lmp, "fix rsph/probe");
 
   // sensor resolution: sub-points every quarter of the finest fluid spacing
   double dxmin = 1e300;

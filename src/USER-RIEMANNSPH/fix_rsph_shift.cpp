@@ -54,11 +54,8 @@ int FixRsphShift::setmask()
 
 void FixRsphShift::init()
 {
-  pair = dynamic_cast<PairRsph *>(force->pair_match("rsph", 1, 0));
-  if (!pair) error->all(FLERR, "fix rsph/shift requires pair_style rsph");
-  auto fints = modify->get_fix_by_style("^rsph/integrate$");
-  if (fints.size() != 1) error->all(FLERR, "fix rsph/shift requires one fix rsph/integrate");
-  fint = dynamic_cast<FixRsphIntegrate *>(fints[0]);
+  pair = PairRsph::find(lmp, "fix rsph/shift");
+  fint = FixRsphIntegrate::find(lmp, "fix rsph/shift");
 }
 
 void FixRsphShift::transport_velocity()

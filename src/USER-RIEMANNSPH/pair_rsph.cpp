@@ -161,13 +161,7 @@ void PairRsph::init_style()
       !atom->style_match("rsph"))
     error->all(FLERR, "pair_style rsph requires atom_style rsph (found atom_style {})",
                atom->get_style());
-  auto fints = modify->get_fix_by_style("^rsph/integrate$");
-  if (fints.size() != 1)
-    error->all(FLERR,
-               "pair_style rsph requires exactly one fix rsph/integrate (it defines the EOS of each "
-               "atom type), found {}",
-               fints.size());
-  fint = dynamic_cast<FixRsphIntegrate *>(fints[0]);
+  fint = FixRsphIntegrate::find(lmp, "pair_style rsph");
   auto fsh = modify->get_fix_by_style("^rsph/shift$");
   if (fsh.size() > 1) error->all(FLERR, "Only one fix rsph/shift may be defined");
   fshift = fsh.empty() ? nullptr : dynamic_cast<FixRsphShift *>(fsh[0]);
@@ -180,6 +174,13 @@ void PairRsph::init_style()
   comm_forward = ngrad + 3;
   comm_reverse = nacc;
   neighbor->add_request(this);
+}
+
+PairRsph *PairRsph::find(LAMMPS *lmp, const std::string &who)
+{
+  auto p = dynamic_cast<PairRsph *>(lmp->force->pair_match("rsph", 1, 0));
+  if (!p) lmp->error->all(FLERR, "{} requires pair_style rsph", who);
+  return p;
 }
 
 void PairRsph::set_wall_acceleration(int itype, const double *a)

@@ -19,6 +19,7 @@ PairStyle(rsph,PairRsph);
 #include "pair.h"
 #include "rsph_limiter.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -55,6 +56,8 @@ class PairRsph : public Pair {
   // acceleration of the walls of a type (set by fix rsph/body): the mirrored pressure is
   // continued into the wall with g - a_w
   void set_wall_acceleration(int itype, const double *a);
+  // the pair style of this LAMMPS if it is rsph; an error naming 'who' otherwise
+  static PairRsph *find(class LAMMPS *lmp, const std::string &who);
 
  protected:
   RiemannSPH::Limiter limiter;
