@@ -49,6 +49,8 @@ def main(argv=None):
     ap.add_argument("--smax", type=float, default=0.5, help="last probe (m from the trailing edge)")
     ap.add_argument("--sensor", type=float, default=0.0038, help="sensor diameter (m), 0: point values")
     ap.add_argument("--tol", type=float, default=0.05, help="U_P tolerance against the seed's SPH value")
+    ap.add_argument("--balance", type=int, default=500,
+                    help="under MPI: fix balance (rcb, weighted by neighbour count) every this many steps")
     ap.add_argument("--out", default=None)
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
@@ -65,7 +67,8 @@ def main(argv=None):
     root = comm is None or comm.rank == 0
     sc = PlateScene(L=1.0, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
                     edge_x=-a.width / 2 + 2.0, levels=a.levels, probes=pos, sensor=a.sensor, t_end=t_end,
-                    out=str(out), balance=False, dim=a.dim, span=a.span, length=a.zwidth,
+                    out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
+                    dim=a.dim, span=a.span, length=a.zwidth,
                     box_nest=a.nest)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "

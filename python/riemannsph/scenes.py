@@ -43,8 +43,8 @@ class PlateScene:
     #                                 finest spacing, the tank is filled at dx * 2**levels
     box_margin: float = 3.0         # finest box: plate bounding box + this many finest kernel radii
     box_nest: float = 3.0           # box l-1 exceeds box l by this many level-(l-1) kernel radii
-    balance: bool = False           # rebalance the ranks (fix balance rcb) as refinement moves;
-    #                                 with refinement: an intermittent early pressure spike (see note)
+    balance: int = 0                # rebalance the ranks (fix balance rcb) every this many steps
+    #                                 (True: 1000) and at the start, as the refinement moves
 
     @property
     def dx0(self):
@@ -218,7 +218,7 @@ fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t 
 {"fix shift water rsph/shift uref " + str(self.U) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}
-{"fix bal all balance 1000 1.1 rcb" if self.balance else ""}
+{f"fix bal all balance {1000 if self.balance is True else int(self.balance)} 1.05 rcb weight neigh 1.0" if self.balance else ""}
 fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
 compute st water rsph/atom
 {self.pmax_commands(out)}
@@ -251,6 +251,8 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
             res["inside"] = comm.allreduce(res["inside"])
             res["max_penetration_dx"] = comm.allreduce(res["max_penetration_dx"], op=__import__("mpi4py").MPI.MAX)
             res["finite"] = bool(comm.allreduce(int(not res["finite"])) == 0)
+            # particles per rank at the end, largest over mean (the load imbalance)
+            res["imbalance"] = comm.allreduce(n, op=__import__("mpi4py").MPI.MAX) * comm.size / comm.allreduce(n)
         lmp.close()
         return res
 

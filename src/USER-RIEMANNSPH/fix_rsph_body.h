@@ -41,10 +41,11 @@ class FixRsphBody : public Fix {
   void place(double h);      // move to t_n + h
   void evaluate(double *v);  // prescribed velocity at LAMMPS's current time
   const double *velocity() const { return vel; }
-  // displacement of the body since its first setup (probes ride on it)
+  // displacement of the body since its first setup (probes and refinement boxes ride on
+  // it); zero before that setup, since fix rsph/apr refines in setup_pre_exchange, earlier
   void displacement(double *d) const
   {
-    for (int a = 0; a < 3; a++) d[a] = ref[a] - ref_first[a];
+    for (int a = 0; a < 3; a++) d[a] = ref_init ? ref[a] - ref_first[a] : 0.0;
   }
 
  private:

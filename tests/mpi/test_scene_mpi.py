@@ -42,3 +42,23 @@ def test_refined_plate_scene_under_mpi(tmp_path_factory):
     tp, pk = probes.peak_times(t, np.where(t[:, None] > 5e-4, P, 0.0))
     assert np.all(np.diff(tp[1:]) > 0)
     assert pk.min() > 1e5
+
+
+def test_refined_plate_scene_balanced_equals_unbalanced(tmp_path_factory):
+    # fix balance (recursive bisection, every 100 steps) with refinement riding on the plate:
+    # the ranks hold even shares, and the probes read what the brick decomposition reads
+    comm = MPI.COMM_WORLD
+    res, sig = [], []
+    for bal in (0, 100):
+        out = comm.bcast(str(tmp_path_factory.mktemp(f"plate_apr_bal{bal}")) if comm.rank == 0 else None)
+        sc = PlateScene(dx=0.01, levels=2, width=2.0, depth=1.0, probes=[0.1, 0.2, 0.3, 0.4, 0.5], out=out,
+                        balance=bal)
+        res.append(sc.run(comm=comm))
+        comm.Barrier()
+        sig.append(probes.read_probes(Path(out) / "probes.dat"))
+    assert res[0]["steps"] == res[1]["steps"] and res[0]["natoms"] == res[1]["natoms"]
+    assert res[1]["imbalance"] < 1.1 < res[0]["imbalance"]
+    (t0, P0), (t1, P1) = sig
+    assert np.array_equal(t0, t1)
+    # the probe file holds 8 digits; the sums run in another order on the other decomposition
+    assert np.abs(P1 - P0).max() < 1e-6 * np.abs(P0).max()
