@@ -29,6 +29,7 @@ using namespace FixConst;
 FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ref_set(false), ref_init(false), pair(nullptr), nmax(0), xstart(nullptr)
 {
+  for (int a = 0; a < 3; a++) ref[a] = ref0[a] = ref_user[a] = ref_first[a] = accel[a] = vel[a] = 0.0;
   vector_flag = 1;
   size_vector = 6;
   global_freq = 1;

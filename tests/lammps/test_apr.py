@@ -13,7 +13,7 @@ LMP = os.environ.get("RSPH_LMP", "lmp")
 PLUGIN = ROOT / "build" / "riemannsphplugin.so"
 
 
-def tank(L, nx=10, vbox=0.0, boxes=((0.3, 0.7, 0.2, 0.6),), c0=40.0, extra="", apr_extra=""):
+def tank(L, nx=10, vbox=0.0, boxes=((0.3, 0.7, 0.2, 0.6),), c0=40.0, extra="", apr_extra="", ride=None):
     """A tank 1 m x 1 m of still water (level 0 spacing 1/nx) with len(boxes) nested levels."""
     dx = 1.0 / nx
     nl = len(boxes)
@@ -21,7 +21,8 @@ def tank(L, nx=10, vbox=0.0, boxes=((0.3, 0.7, 0.2, 0.6),), c0=40.0, extra="", a
     coeffs = "\n".join(f"pair_coeff {t} {t} {dx / 2**k}\npair_coeff 2 {t} {dx / 2**k}" for k, t in
                        enumerate(types))
     eos = " ".join(f"eos {t} 1000 {c0} 7 0" for t in types)
-    bx = " ".join(f"box {k + 1} {' '.join(map(str, b))} vel {vbox} 0 0" for k, b in enumerate(boxes))
+    move = f"body {ride}" if ride else f"vel {vbox} 0 0"
+    bx = " ".join(f"box {k + 1} {' '.join(map(str, b))} {move}" for k, b in enumerate(boxes))
     L.commands_string(f"""
 units si
 dimension 2
@@ -82,6 +83,17 @@ def test_split_keeps_mass_and_momentum(lmp):
     # daughters: a quarter of the mother's volume, her density and velocity
     np.testing.assert_allclose(s["vol"][lvl1], 0.01 / 4, rtol=1e-14)
     np.testing.assert_allclose(s["v"][lvl1][:, 0], 0.3, rtol=1e-14)
+
+
+def test_box_on_a_body_refines_at_the_first_setup(lmp):
+    # fix rsph/apr refines in setup_pre_exchange, before fix rsph/body has set its reference
+    # point: the box must sit where it was given (it once read an uninitialised displacement)
+    tank(lmp, boxes=((0.3, 0.7, 0.2, 0.6),), ride="b",
+         extra="group tw type 2\nfix b tw rsph/body vel 0 0 0")
+    lmp.command("run 0")
+    s = state(lmp)
+    v = apr_vector(lmp, 1)
+    assert v[0] == 4 * np.sum(s["type"] == 1) and v[4] == 64
 
 
 def test_moving_box_refines_ahead_and_derefines_behind(lmp):
