@@ -40,10 +40,13 @@ def main(argv=None):
     ap.add_argument("--dim", type=int, default=2, choices=(2, 3))
     ap.add_argument("--dx0", type=float, default=None, help="coarsest spacing (m); default 0.1 (2D), 0.4 (3D)")
     ap.add_argument("--span", type=float, default=0.5, help="3D: plate width (m)")
+    ap.add_argument("--wrows", default="0,0.05,0.1,0.15,0.2",
+                    help="3D: lateral positions (m from the centreline) of the probe rows; the top view")
     ap.add_argument("--zwidth", type=float, default=3.0, help="3D: tank extent across the motion (m)")
     ap.add_argument("--nest", type=float, default=3.0,
                     help="box l-1 exceeds box l by this many level-(l-1) kernel radii (>= 2.5)")
     ap.add_argument("--c0", type=float, default=1480.0)
+    ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
     ap.add_argument("--width", type=float, default=20.0)
     ap.add_argument("--depth", type=float, default=6.0)
     ap.add_argument("--smax", type=float, default=0.5, help="last probe (m from the trailing edge)")
@@ -51,6 +54,8 @@ def main(argv=None):
     ap.add_argument("--tol", type=float, default=0.05, help="U_P tolerance against the seed's SPH value")
     ap.add_argument("--balance", type=int, default=500,
                     help="under MPI: fix balance (rcb, weighted by neighbour count) every this many steps")
+    ap.add_argument("--analyse-only", action="store_true",
+                    help="do not run: analyse the probes and run.json of an earlier run in --out")
     ap.add_argument("--out", default=None)
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
@@ -60,27 +65,40 @@ def main(argv=None):
     dx = a.dx0 / 2 ** a.levels
     row = [round(s, 4) for s in np.arange(0.05, a.smax + 1e-9, 0.05)]
     pos = sorted(set(row + [s for s in NAMED.values() if s <= a.smax]))
+    # 3D: the centreline row first, then rows off the centreline (one half: the flow is symmetric)
+    wrows = [0.0] + [w for w in map(float, a.wrows.split(",")) if w != 0.0] if a.dim == 3 else [0.0]
     ref = TARGET.get(a.alpha, dict(sph=float("nan"), pot=float("nan")))
     # until the spray root has passed the last probe (at the seed's speed), plus margin
     t_end = 1.4 * a.smax / ref["sph"] if np.isfinite(ref["sph"]) else 1.4 * a.smax / 20.0
     comm = mpi_world()
     root = comm is None or comm.rank == 0
     sc = PlateScene(L=1.0, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
-                    edge_x=-a.width / 2 + 2.0, levels=a.levels, probes=pos, sensor=a.sensor, t_end=t_end,
+                    edge_x=-a.width / 2 + 2.0, levels=a.levels, probes=pos * len(wrows),
+                    probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest)
+                    box_nest=a.nest, shift_uref=a.uref)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "
               f"t_end = {t_end*1e3:.1f} ms (progress: tail -f {out / 'log.lammps'})", flush=True)
-    t0 = time.perf_counter()
-    r = sc.run(comm=comm)
-    wall = time.perf_counter() - t0
+    if a.analyse_only:
+        r = json.loads((out / "run.json").read_text())
+        wall = r.pop("wall_s")
+    else:
+        t0 = time.perf_counter()
+        r = sc.run(comm=comm)
+        wall = time.perf_counter() - t0
     if not root:
         return 0
+    (out / "run.json").write_text(json.dumps(dict(r, wall_s=wall)))
     t, Pall = probes.read_probes(out / "probes.dat")
-    n = len(pos)
-    P = Pall[:, n:2 * n] if a.sensor > 0 else Pall[:, :n]     # sensor averages (as the paper)
+    n, nall = len(pos), len(pos) * len(wrows)
+    Pgrid = Pall[:, nall:2 * nall] if a.sensor > 0 else Pall[:, :nall]     # sensor averages (as the paper)
+    # the spray root reaches s near s/U_P: peaks before s/(2 U_P,seed) are the acoustic
+    # transient of the first contact (strong at coarse spacings), not the root
+    u_ref = ref["sph"] if np.isfinite(ref["sph"]) else 20.0
+    Pgrid = np.where(t[:, None] > np.tile(np.array(pos), len(wrows))[None, :] / (2 * u_ref), Pgrid, 0.0)
+    P = Pgrid[:, :n]                                                     # the centreline
     tp, pk = probes.peak_times(t, P)
     s = np.array(pos)
     keep = s >= 0.15                    # past the impact of the trailing edge itself
@@ -146,7 +164,45 @@ def main(argv=None):
     fig.tight_layout()
     fig.savefig(out / "ditching.png", dpi=110)
     print(f"plot: {out / 'ditching.png'}")
+    if len(wrows) > 1:
+        front = top_view(t, Pgrid.reshape(len(t), len(wrows), n), np.array(wrows), s, q, out, a, dx)
+        summary["front"] = front
+        (out / "summary.json").write_text(json.dumps(summary, indent=1))
     return finish(checks, a.report)
+
+
+def top_view(t, P, w, s, q, out, a, dx):
+    """3D: peak arrival over the plate face (rows at |w|, mirrored), the pressure on the face at
+    three instants (as the seed's fig. 21), and the shape of the peak front s_f = s0 - k w^2."""
+    import matplotlib.pyplot as plt
+    tp = t[np.argmax(P, axis=0)]                          # [row, s] arrival times
+    ww = np.concatenate([-w[:0:-1], w])                    # mirror about the centreline
+    mirror = lambda f: np.concatenate([f[:0:-1], f], axis=0)
+    inst = np.quantile(tp[0][s >= 0.15], [0.25, 0.5, 0.8])
+    fits = probes.peak_front(tp, s, w, inst)
+    fig, ax = plt.subplots(1, 4, figsize=(15, 4.0), sharey=True)
+    c = ax[0].contourf(s, ww, mirror(tp) * 1e3, 20, cmap="viridis")
+    fig.colorbar(c, ax=ax[0], label="peak time [ms]")
+    ax[0].set_title("peak arrival on the face", fontsize=9)
+    for j, (ti, f) in enumerate(zip(inst, fits)):
+        it = int(np.argmin(abs(t - ti)))
+        m = ax[j + 1].pcolormesh(s, ww, mirror(P[it]) / q, shading="gouraud", cmap="jet", vmin=0)
+        fig.colorbar(m, ax=ax[j + 1], label="C_p")
+        wf = np.linspace(-w.max(), w.max(), 50)
+        ax[j + 1].plot(f["s0"] - f["k"] * wf ** 2, wf, "w--", lw=1, label="s0 - k w^2")
+        ax[j + 1].set_title(f"t = {ti*1e3:.1f} ms: front k = {f['k']:.2f} 1/m", fontsize=9)
+    for x in ax:
+        x.set_xlabel("s from the trailing edge [m]")
+    ax[0].set_ylabel("w across the plate [m]")
+    fig.suptitle(f"3D ditching {a.alpha:g} deg, {a.levels} levels, dx_min = {dx*1e3:.4g} mm: top view of the "
+                 f"plate face (motion to +s)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "top_view.png", dpi=110)
+    print(f"plot: {out / 'top_view.png'}")
+    for f in fits:
+        print(f"INFO  ditching       peak front at t = {f['t']*1e3:.2f} ms: s_f(w) = {f['s0']:.3f} - "
+              f"{f['k']:.2f} w^2 (rms misfit {f['resid']*1e3:.1f} mm); s_f at w = {[round(float(x), 3) for x in f['s_front']]}")
+    return fits
 
 
 if __name__ == "__main__":

@@ -47,3 +47,23 @@ def propagation_speed(positions, arrival_times):
     s2 = resid @ resid / (len(x) - 2)
     cov = s2 * np.linalg.inv(A.T @ A)
     return float(coef[0]), float(np.sqrt(cov[0, 0]))
+
+
+def peak_front(tp, s, w, instants):
+    """Shape of a peak front over a plate face from the arrival times tp[row, k] of probe rows
+    at lateral positions w[row] and positions s[k] along the plate (arrival growing with s):
+    at each instant the front s_f(w) is where the arrival time crosses it (linear between
+    probes), fitted by s_f = s0 - k w^2. Returns one dict per instant: t, s_front, s0, k, resid."""
+    s, w = np.asarray(s, float), np.asarray(w, float)
+    fits = []
+    for ti in instants:
+        sf = []
+        for r in range(len(w)):
+            k = np.nonzero(tp[r] > ti)[0]
+            k = k[0] if len(k) else len(s) - 1
+            sf.append(np.interp(ti, [tp[r][k - 1], tp[r][k]], [s[k - 1], s[k]]) if k > 0 else s[0])
+        sf = np.array(sf)
+        b = np.polyfit(w ** 2, sf, 1)
+        fits.append(dict(t=float(ti), s_front=sf.tolist(), s0=float(b[1]), k=float(-b[0]),
+                         resid=float(np.std(sf - np.polyval(b, w ** 2)))))
+    return fits

@@ -33,6 +33,7 @@ class PlateScene:
     snapshots: int = 0              # number of pressure-field dumps over the run (0: none)
     track_pmax: bool = False        # write the largest fluid pressure and the mass every step
     shift: bool = True
+    shift_uref: float = 0.0         # reference speed of the shifting law (0: the vertical speed U)
     out: str = "out/plate"
     edge_x: float = 0.0
     dim: int = 2                    # 3: a plate of width 'span' across a tank 'length' long in z
@@ -215,7 +216,7 @@ pair_style rsph
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
 fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3
-{"fix shift water rsph/shift uref " + str(self.U) if self.shift else ""}
+{"fix shift water rsph/shift uref " + str(self.shift_uref or self.U) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}
 {f"fix bal all balance {1000 if self.balance is True else int(self.balance)} 1.05 rcb weight neigh 1.0" if self.balance else ""}

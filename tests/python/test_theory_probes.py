@@ -57,3 +57,15 @@ def test_probe_file_round_trip(tmp_path):
     f.write_text("# time P1 P2\n0 1 2\n1e-6 3 4\n")
     t, P = probes.read_probes(f)
     assert P.shape == (2, 2) and t[1] == 1e-6 and P[1, 1] == 4
+
+
+def test_peak_front_recovers_a_parabola():
+    # arrival times of a front s_f(w, t) = U t - k w^2 moving at U along the plate
+    U, k = 20.0, 1.6
+    s = np.arange(0.05, 0.9, 0.05)
+    w = np.array([0.0, 0.05, 0.1, 0.15, 0.2])
+    tp = (s[None, :] + k * w[:, None] ** 2) / U
+    fits = probes.peak_front(tp, s, w, [0.01, 0.02, 0.03])
+    for f in fits:
+        assert f["k"] == pytest.approx(k, rel=1e-9) and f["s0"] == pytest.approx(U * f["t"], rel=1e-9)
+        assert f["resid"] < 1e-12
