@@ -46,6 +46,7 @@ def main(argv=None):
     ap.add_argument("--nest", type=float, default=3.0,
                     help="box l-1 exceeds box l by this many level-(l-1) kernel radii (>= 2.5)")
     ap.add_argument("--c0", type=float, default=1480.0)
+    ap.add_argument("--limiter", default="", help="pair rsph limiter (default minmod)")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
     ap.add_argument("--width", type=float, default=20.0)
     ap.add_argument("--depth", type=float, default=6.0)
@@ -77,7 +78,7 @@ def main(argv=None):
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest, shift_uref=a.uref)
+                    box_nest=a.nest, shift_uref=a.uref, limiter=a.limiter)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "
               f"t_end = {t_end*1e3:.1f} ms (progress: tail -f {out / 'log.lammps'})", flush=True)

@@ -33,6 +33,7 @@ class PlateScene:
     snapshots: int = 0              # number of pressure-field dumps over the run (0: none)
     track_pmax: bool = False        # write the largest fluid pressure and the mass every step
     shift: bool = True
+    limiter: str = ""               # pair rsph limiter ('' = its default, minmod)
     shift_uref: float = 0.0         # reference speed of the shifting law (0: the vertical speed U)
     out: str = "out/plate"
     edge_x: float = 0.0
@@ -212,7 +213,7 @@ group plate type 3
 set group all sph/rho {self.rho0}
 set group all volume {self.dx0 ** self.dim}
 set group plate volume {self.dx ** self.dim}
-pair_style rsph
+pair_style rsph{" limiter " + self.limiter if self.limiter else ""}
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
 fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3
