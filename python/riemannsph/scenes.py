@@ -81,6 +81,9 @@ class PlateScene:
         types = " ".join(map(str, self.fluid_types))
         return f"fix apr all rsph/apr types {types} " + " ".join(bx)
 
+    def max_neighbours(self):
+        return 8000 + len(self.plate_particles()[0])
+
     @property
     def layers(self):
         return 4 if self.dim == 2 else 3    # wall and plate thickness in particles (R/dx)
@@ -157,8 +160,9 @@ create_atoms 2 region walls
         if self.balance:    # recursive bisection (fix balance rcb) needs the tiled communication
             lines.append("comm_style tiled")
         lines += [f"neighbor {0.3 * self.dx} multi", "comm_modify mode multi",
-                  # a coarse passive particle inside the finer boxes lists the fine ones near it
-                  "neigh_modify one 8000 page 160000"]
+                  # a coarse passive particle inside the finer boxes lists the fine ones near it,
+                  # and all the plate particles (at the finest spacing) within its kernel radius
+                  f"neigh_modify one {self.max_neighbours()} page {20 * self.max_neighbours()}"]
         return "\n".join(lines)
 
     def pmax_commands(self, out):
