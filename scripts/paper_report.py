@@ -15,6 +15,10 @@ REF_VERTICAL = 117.0                     # seed Table 1, SPH, Ma = 0.01
 REF_DITCH = {10.0: 23.9, 4.0: 41.7}      # seed section 4.4, 2D SPH
 
 
+def dx0(c):
+    return c["dx_min"] * 2 ** c["levels"]
+
+
 def load(outd):
     cases = {}
     for p in sorted(Path(outd).glob("*/summary.json")):
@@ -43,14 +47,15 @@ def main(argv):
                                                                                       c["alpha"], c["levels"]))
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
-                  "| dim | pitch | levels | dx_min (mm) | particles | uniform equiv. | gain | ranks | run time (s) | "
-                  "U_P (m/s) | error vs seed SPH | C_p last probe | (U+U_P)^2/(U^2+V^2) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe (m) | particles | uniform equiv. | gain | "
+                  "ranks | run time (s) | U_P (m/s) | error vs seed SPH | C_p last probe | (U+U_P)^2/(U^2+V^2) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
             ref = REF_DITCH.get(c["alpha"], np.nan)
-            lines.append(f"| {d}D | {c['alpha']:g} | {c['levels']} | {c['dx_min']*1e3:.4g} | {c['natoms']} | "
+            lines.append(f"| {d}D | {c['alpha']:g} | {dx0(c)*1e3:.0f} | {c['levels']} | {c['dx_min']*1e3:.4g} | "
+                         f"{c['probes'][-1]:g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['wall']:.0f} | "
                          f"{c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
                          f"{c['cp_last']:.2f} | {c['cp_pred']:.2f} |")
@@ -67,11 +72,15 @@ def main(argv):
                   label="vertical 4 deg: |U_P/117 - 1|")
         for c in vert:
             ax.annotate(f"{c['dx']*1e3:.3g} mm", (c["wall"], abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=7)
-    for alpha in (10.0, 4.0):
-        s = [c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2]
+    # a convergence series: 2D, dx0 = 100 mm, the same probe row
+    series = sorted({(c["alpha"], c["probes"][-1]) for c in dit if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
+    for alpha, smax in series:
+        s = [c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
+             and c["probes"][-1] == smax]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
-            ax.loglog([c["wall"] for c in s], e, "s-", label=f"2D ditching {alpha:g} deg: |U_P/{REF_DITCH[alpha]} - 1|")
+            ax.loglog([c["wall"] for c in s], e, "s-",
+                      label=f"2D ditching {alpha:g} deg, probes to {smax:g} m: |U_P/{REF_DITCH[alpha]} - 1|")
             for c, ee in zip(s, e):
                 ax.annotate(f"{c['levels']} lev", (c["wall"], ee), fontsize=7)
     ax.set_xlabel("run time [s] (2-core machine)")
