@@ -4,7 +4,7 @@
 #   vertical 4 deg plate, dx0 = 20 mm: 3, 4, 5 levels (2.5, 1.25, 0.625 mm)   ~ 3, 8, 25 min
 #   2D ditching 10 deg, dx0 = 100 mm: 3, 4, 5, 6 levels (down to 1.5625 mm)     ~ 2, 6, 12, 30 min
 #   2D ditching 4 deg, 8 levels (0.390625 mm)                                   several hours (not run here)
-#   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16                 ~ 1.5 h (2 ranks)
+#   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (80 ms)         ~ 2.5 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
 # CASES="v4_3 dit10_6" make paper runs a subset.
 set -uo pipefail
@@ -23,6 +23,6 @@ for L in 3 4 5; do
 done
 for L in 3 4 5 6; do run dit10_$L examples/ditching/run.py --levels $L; done
 run dit4_8 examples/ditching/run.py --alpha 4 --levels 8
-run dit10_3d_5 examples/ditching/run.py --dim 3 --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8
+run dit10_3d_5 examples/ditching/run.py --dim 3 --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8 --tend 0.08
 run dit10_2d_5_p16 examples/ditching/run.py --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8   # 2D at the 3D dx_min
 "$PY" scripts/paper_report.py "$OUTD"

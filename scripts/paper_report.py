@@ -47,7 +47,7 @@ def main(argv):
                                                                                       c["alpha"], c["levels"]))
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
-                  "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe (m) | particles | uniform equiv. | gain | "
+                  "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
                   "ranks | run time (s) | U_P (m/s) | error vs seed SPH | C_p last probe | (U+U_P)^2/(U^2+V^2) |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
@@ -55,7 +55,7 @@ def main(argv):
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
             ref = REF_DITCH.get(c["alpha"], np.nan)
             lines.append(f"| {d}D | {c['alpha']:g} | {dx0(c)*1e3:.0f} | {c['levels']} | {c['dx_min']*1e3:.4g} | "
-                         f"{c['probes'][-1]:g} | {c['natoms']} | "
+                         f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['wall']:.0f} | "
                          f"{c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
                          f"{c['cp_last']:.2f} | {c['cp_pred']:.2f} |")

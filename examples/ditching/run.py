@@ -50,6 +50,8 @@ def main(argv=None):
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
     ap.add_argument("--width", type=float, default=20.0)
     ap.add_argument("--depth", type=float, default=6.0)
+    ap.add_argument("--tend", type=float, default=0.0,
+                    help="run length (s); default 1.4 smax / U_P,seed (3D: the root is slower, give more)")
     ap.add_argument("--smax", type=float, default=0.5, help="last probe (m from the trailing edge)")
     ap.add_argument("--sensor", type=float, default=0.0038, help="sensor diameter (m), 0: point values")
     ap.add_argument("--tol", type=float, default=0.05, help="U_P tolerance against the seed's SPH value")
@@ -71,6 +73,7 @@ def main(argv=None):
     ref = TARGET.get(a.alpha, dict(sph=float("nan"), pot=float("nan")))
     # until the spray root has passed the last probe (at the seed's speed), plus margin
     t_end = 1.4 * a.smax / ref["sph"] if np.isfinite(ref["sph"]) else 1.4 * a.smax / 20.0
+    t_end = a.tend or t_end
     comm = mpi_world()
     root = comm is None or comm.rank == 0
     sc = PlateScene(L=1.0, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
@@ -91,7 +94,8 @@ def main(argv=None):
         wall = time.perf_counter() - t0
     if not root:
         return 0
-    (out / "run.json").write_text(json.dumps(dict(r, wall_s=wall)))
+    nprocs = r.pop("nprocs", 1 if comm is None else comm.size)
+    (out / "run.json").write_text(json.dumps(dict(r, wall_s=wall, nprocs=nprocs)))
     t, Pall = probes.read_probes(out / "probes.dat")
     n, nall = len(pos), len(pos) * len(wrows)
     Pgrid = Pall[:, nall:2 * nall] if a.sensor > 0 else Pall[:, :nall]     # sensor averages (as the paper)
@@ -102,10 +106,12 @@ def main(argv=None):
     P = Pgrid[:, :n]                                                     # the centreline
     tp, pk = probes.peak_times(t, P)
     s = np.array(pos)
-    keep = s >= 0.15                    # past the impact of the trailing edge itself
-    up, sd = probes.propagation_speed(s[keep], tp[keep])
+    # past the impact of the trailing edge itself, and reached by the root before t_end
     q = 0.5 * RHO * (U ** 2 + V ** 2)
-    cp_last = float(pk[-1] / q)
+    keep = (s >= 0.15) & (pk > 0.1 * q)
+    up, sd = probes.propagation_speed(s[keep], tp[keep])
+    last = int(np.nonzero(keep)[0][-1]) if keep.any() else n - 1    # the last probe the root reached
+    cp_last = float(pk[last] / q)
     cp_pred = theory.cp_peak_ditching(U, V, up)
     apr = r.get("apr", [])
     nact = [int(apr[2 + 2 * k]) for k in range(a.levels + 1)] if apr else []
@@ -130,13 +136,13 @@ def main(argv=None):
     for c in checks:
         print(c.line(), flush=True)
     named = {k: float(pk[pos.index(v)] / q) for k, v in NAMED.items() if v in pos}
-    print(f"INFO  ditching       C_p peak at the last probe (s = {pos[-1]} m) = {cp_last:.2f}; "
+    print(f"INFO  ditching       C_p peak at the last probe reached (s = {pos[last]} m) = {cp_last:.2f}; "
           f"(U+U_P)^2/(U^2+V^2) = {cp_pred:.2f}; named probes C_p max {named}", flush=True)
     print(f"INFO  ditching       particles: active per level {nact}, passive {npas}; total {r['natoms']} "
           f"(paper: 67,000 at 6 levels, 110,000 at 8)", flush=True)
     summary = dict(dim=a.dim, alpha=a.alpha, levels=a.levels, dx_min=dx, c0=a.c0, U_P=up, U_P_sd=sd, cp_last=cp_last,
-                   cp_pred=cp_pred, named_cp=named, wall=wall, active=nact, passive=npas,
-                   nprocs=1 if comm is None else comm.size, probes=pos, peak_times=tp.tolist(),
+                   cp_pred=cp_pred, s_last=pos[last], named_cp=named, wall=wall, active=nact, passive=npas,
+                   nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
                    peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
 
