@@ -182,7 +182,7 @@ def top_view(t, P, w, s, q, out, a, dx):
     """3D: peak arrival over the plate face (rows at |w|, mirrored), the pressure on the face at
     three instants (as the seed's fig. 21), and the shape of the peak front s_f = s0 - k w^2."""
     import matplotlib.pyplot as plt
-    tp = t[np.argmax(P, axis=0)]                          # [row, s] arrival times
+    tp = probes.peak_times(t, P.reshape(len(t), -1))[0].reshape(len(w), len(s))   # [row, s] arrivals
     ww = np.concatenate([-w[:0:-1], w])                    # mirror about the centreline
     mirror = lambda f: np.concatenate([f[:0:-1], f], axis=0)
     inst = np.quantile(tp[0][s >= 0.15], [0.25, 0.5, 0.8])

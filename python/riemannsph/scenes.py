@@ -46,7 +46,7 @@ class PlateScene:
     box_margin: float = 3.0         # finest box: plate bounding box + this many finest kernel radii
     box_nest: float = 3.0           # box l-1 exceeds box l by this many level-(l-1) kernel radii
     balance: int = 0                # rebalance the ranks (fix balance rcb) every this many steps
-    #                                 (True: 1000) and at the start, as the refinement moves
+    #                                 and at the start, as the refinement moves (0: never)
 
     @property
     def dx0(self):
@@ -80,9 +80,6 @@ class PlateScene:
             bx.append(f"box {l} {lims} body body")
         types = " ".join(map(str, self.fluid_types))
         return f"fix apr all rsph/apr types {types} " + " ".join(bx)
-
-    def max_neighbours(self):
-        return 8000 + len(self.plate_particles()[0])
 
     @property
     def layers(self):
@@ -159,10 +156,11 @@ create_atoms 2 region walls
         # (two levels: pair rsph sets their interpolation spacing itself)
         if self.balance:    # recursive bisection (fix balance rcb) needs the tiled communication
             lines.append("comm_style tiled")
+        nmax = 8000 + len(self.plate_particles()[0])
         lines += [f"neighbor {0.3 * self.dx} multi", "comm_modify mode multi",
                   # a coarse passive particle inside the finer boxes lists the fine ones near it,
                   # and all the plate particles (at the finest spacing) within its kernel radius
-                  f"neigh_modify one {self.max_neighbours()} page {20 * self.max_neighbours()}"]
+                  f"neigh_modify one {nmax} page {20 * nmax}"]
         return "\n".join(lines)
 
     def pmax_commands(self, out):
@@ -224,7 +222,7 @@ fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t 
 {"fix shift water rsph/shift uref " + str(self.shift_uref or self.U) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}
-{f"fix bal all balance {1000 if self.balance is True else int(self.balance)} 1.05 rcb weight neigh 1.0" if self.balance else ""}
+{f"fix bal all balance {int(self.balance)} 1.05 rcb weight neigh 1.0" if self.balance else ""}
 fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
 compute st water rsph/atom
 {self.pmax_commands(out)}
@@ -254,11 +252,12 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
         fields = [np.array(lmp.numpy.extract_atom(k)[:n]) for k in ("x", "v", "rho", "vfrac")]
         res["finite"] = bool(all(np.isfinite(f).all() for f in fields))
         if comm is not None:
+            from mpi4py import MPI
             res["inside"] = comm.allreduce(res["inside"])
-            res["max_penetration_dx"] = comm.allreduce(res["max_penetration_dx"], op=__import__("mpi4py").MPI.MAX)
+            res["max_penetration_dx"] = comm.allreduce(res["max_penetration_dx"], op=MPI.MAX)
             res["finite"] = bool(comm.allreduce(int(not res["finite"])) == 0)
             # particles per rank at the end, largest over mean (the load imbalance)
-            res["imbalance"] = comm.allreduce(n, op=__import__("mpi4py").MPI.MAX) * comm.size / comm.allreduce(n)
+            res["imbalance"] = comm.allreduce(n, op=MPI.MAX) * comm.size / comm.allreduce(n)
         lmp.close()
         return res
 
