@@ -48,16 +48,17 @@ def main(argv):
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
-                  "ranks | run time (s) | U_P (m/s) | error vs seed SPH | C_p last probe | (U+U_P)^2/(U^2+V^2) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | C_p last probe | "
+                  "(U+U_P)^2/(U^2+V^2) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
             ref = REF_DITCH.get(c["alpha"], np.nan)
             lines.append(f"| {d}D | {c['alpha']:g} | {dx0(c)*1e3:.0f} | {c['levels']} | {c['dx_min']*1e3:.4g} | "
                          f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
-                         f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['wall']:.0f} | "
-                         f"{c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
+                         f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
+                         f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
                          f"{c['cp_last']:.2f} | {c['cp_pred']:.2f} |")
         lines.append("")
     (outd / "report.md").write_text("\n".join(lines) + "\n")
@@ -67,11 +68,12 @@ def main(argv):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4.2))
+    cost = lambda c: c["wall"] * c.get("nprocs", 1)      # core-seconds: 1- and 2-rank runs on one axis
     if vert:
-        ax.loglog([c["wall"] for c in vert], [abs(c["U_P"] / REF_VERTICAL - 1) for c in vert], "o-",
+        ax.loglog([cost(c) for c in vert], [abs(c["U_P"] / REF_VERTICAL - 1) for c in vert], "o-",
                   label="vertical 4 deg: |U_P/117 - 1|")
         for c in vert:
-            ax.annotate(f"{c['dx']*1e3:.3g} mm", (c["wall"], abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=7)
+            ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row
     series = sorted({(c["alpha"], c["probes"][-1]) for c in dit if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
     for alpha, smax in series:
@@ -79,11 +81,11 @@ def main(argv):
              and c["probes"][-1] == smax]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
-            ax.loglog([c["wall"] for c in s], e, "s-",
+            ax.loglog([cost(c) for c in s], e, "s-",
                       label=f"2D ditching {alpha:g} deg, probes to {smax:g} m: |U_P/{REF_DITCH[alpha]} - 1|")
             for c, ee in zip(s, e):
-                ax.annotate(f"{c['levels']} lev", (c["wall"], ee), fontsize=7)
-    ax.set_xlabel("run time [s] (2-core machine)")
+                ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=7)
+    ax.set_xlabel("cost [core-seconds: run time x ranks] (2-core machine)")
     ax.set_ylabel("relative error of U_P")
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)

@@ -57,6 +57,8 @@ def main(argv=None):
     ap.add_argument("--tol", type=float, default=0.05, help="U_P tolerance against the seed's SPH value")
     ap.add_argument("--balance", type=int, default=500,
                     help="under MPI: fix balance (rcb, weighted by neighbour count) every this many steps")
+    ap.add_argument("--snapshots", type=int, default=0,
+                    help="2D: dump the field this many times and draw the flow under the face (face.png)")
     ap.add_argument("--analyse-only", action="store_true",
                     help="do not run: analyse the probes and run.json of an earlier run in --out")
     ap.add_argument("--out", default=None)
@@ -81,7 +83,8 @@ def main(argv=None):
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest, shift_uref=a.uref, limiter=a.limiter)
+                    box_nest=a.nest, shift_uref=a.uref, limiter=a.limiter,
+                    snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "
               f"t_end = {t_end*1e3:.1f} ms (progress: tail -f {out / 'log.lammps'})", flush=True)
@@ -171,11 +174,42 @@ def main(argv=None):
     fig.tight_layout()
     fig.savefig(out / "ditching.png", dpi=110)
     print(f"plot: {out / 'ditching.png'}")
+    if a.snapshots and a.dim == 2:
+        face_view(sc, out, q, a, dx)
     if len(wrows) > 1:
         front = top_view(t, Pgrid.reshape(len(t), len(wrows), n), np.array(wrows), s, q, out, a, dx)
         summary["front"] = front
         (out / "summary.json").write_text(json.dumps(summary, indent=1))
     return finish(checks, a.report)
+
+
+def face_view(sc, out, q, a, dx, panels=12):
+    """2D: the flow under the face in the plate's frame at up to 'panels' instants of the second
+    half of the run, each centred on the largest face pressure (the spray root)."""
+    from riemannsph import plots
+    frames = plots.read_dump(out / "snap.dump", columns=("c_st[1]", "i_rsph_apr"))
+    _, edge, tng, nrm = sc.plate_particles()    # nrm: from the face into the fluid
+    late = frames[len(frames) // 2:]
+    pick = [late[int(k)] for k in np.unique(np.linspace(0, len(late) - 1, panels).round())]
+    centres = []
+    for fr in pick:
+        s, h, d = plots.plate_coords(fr, frames[0], edge, tng, nrm)
+        fluid = ~np.isin(fr["type"], (2, 3))
+        near = fluid & (h > 0) & (h < 4 * dx) & (s > 0.1) & (s < sc.L)
+        k = np.argmax(np.where(near, fr["c_st[1]"], -np.inf))
+        # distance of the first fluid row from the face over the wetted part (a lattice gives dx/2)
+        bins = np.arange(0.05, s[k] - 0.05, 0.05)
+        rows = [h[fluid & (s > b) & (s < b + 0.05) & (h > -dx)].min(initial=np.inf) for b in bins]
+        gap = float(np.median(rows) / dx) if rows else float("nan")
+        centres.append((fr, float(s[k]), f"t = {d[0] / U * 1e3:.1f} ms: C_p max {fr['c_st[1]'][k] / q:.2f} "
+                                         f"at s = {s[k]:.3f} m, first row {gap:.2f} dx"))
+        print(f"INFO  ditching       t = {d[0] / U * 1e3:.2f} ms: face C_p max {fr['c_st[1]'][k] / q:.2f} at "
+              f"s = {s[k]:.3f} m; first fluid row {gap:.2f} dx_min from the face (median over the wetted part)")
+    plots.plate_face_panels(frames, out / "face.png", edge, tng, nrm, centres, half_s=max(0.1, 20 * dx),
+                            depth=max(0.06, 10 * dx), q=q,
+                            suptitle=f"{a.alpha:g} deg, {a.levels} levels, dx_min = {dx*1e3:.4g} mm: "
+                                     "pressure under the face, plate frame (each panel on the peak)")
+    print(f"plot: {out / 'face.png'}")
 
 
 def top_view(t, P, w, s, q, out, a, dx):

@@ -38,21 +38,21 @@ def _read_frames(path, columns):
     import warnings
 
     import MDAnalysis as mda
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")    # LAMMPS dumps carry no masses and no dt
-        u = mda.Universe(str(path), format="LAMMPSDUMP", additional_columns=list(columns),
-                         lammps_coordinate_convention="unscaled")
     # MDAnalysis moves the box origin to 0: add the dump's lower box bounds back
     lo = box_lower_bounds(path)
     frames = []
-    for ts in u.trajectory:
-        fr = dict(step=ts.data.get("step", ts.frame), frame=ts.frame, x=u.atoms.positions.astype(float) + lo,
-                  type=np.array(u.atoms.types).astype(int),
-                  **{c: np.array(ts.data[c], dtype=float).copy() for c in columns})
-        if "i_rsph_apr" in fr:    # refinement: keep the active particles (each place once)
-            keep = (fr["i_rsph_apr"].astype(int) & 1) == 0
-            fr = {k: (v[keep] if isinstance(v, np.ndarray) else v) for k, v in fr.items()}
-        frames.append(fr)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")    # LAMMPS dumps carry no masses and no dt (warned per frame)
+        u = mda.Universe(str(path), format="LAMMPSDUMP", additional_columns=list(columns),
+                         lammps_coordinate_convention="unscaled")
+        for ts in u.trajectory:
+            fr = dict(step=ts.data.get("step", ts.frame), frame=ts.frame, x=u.atoms.positions.astype(float) + lo,
+                      type=np.array(u.atoms.types).astype(int),
+                      **{c: np.array(ts.data[c], dtype=float).copy() for c in columns})
+            if "i_rsph_apr" in fr:    # refinement: keep the active particles (each place once)
+                keep = (fr["i_rsph_apr"].astype(int) & 1) == 0
+                fr = {k: (v[keep] if isinstance(v, np.ndarray) else v) for k, v in fr.items()}
+            frames.append(fr)
     return frames
 
 
@@ -89,5 +89,48 @@ def pressure_snapshot(frame, path, centre, half=0.05, pcol="c_st[1]", title=""):
     ax.set_ylabel("y [m]")
     ax.set_title(title or "pressure near the spray root")
     fig.tight_layout()
+    fig.savefig(Path(path), dpi=110)
+    plt.close(fig)
+
+
+
+def plate_coords(frame, first, edge0, tangent, normal, plate_type=3):
+    """2D coordinates of a frame's particles in the frame of a translating plate: s along the
+    face from its edge, h from the face into the fluid (tangent and normal are unit vectors;
+    edge0 is the edge in 'first', the frame at the start). The plate's displacement is read
+    from its own particles. Returns s, h and the displacement."""
+    x0 = first["x"][first["type"] == plate_type, :2].mean(axis=0)
+    x = frame["x"][:, :2]
+    d = x[frame["type"] == plate_type].mean(axis=0) - x0
+    r = x - (np.asarray(edge0) + d)
+    return r @ np.asarray(tangent), r @ np.asarray(normal), d
+
+
+def plate_face_panels(frames, path, edge0, tangent, normal, centres, half_s=0.1, depth=0.08,
+                      q=1.0, plate_type=3, wall_types=(2, 3), pcol="c_st[1]", suptitle=""):
+    """2D: the fluid under a moving plate in the plate's frame (plate_coords), one panel per
+    (frame, s at the panel's centre, title) in centres, coloured by p/q; frames[0] is the start."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    nc = min(4, len(centres))
+    nr = -(-len(centres) // nc)
+    fig, axs = plt.subplots(nr, nc, figsize=(4.2 * nc, 2.6 * nr), squeeze=False)
+    for ax, (fr, sc, label) in zip(axs.flat, centres):
+        s, h, _ = plate_coords(fr, frames[0], edge0, tangent, normal, plate_type)
+        m = ~np.isin(fr["type"], wall_types) & (np.abs(s - sc) < half_s) & (h > -0.01) & (h < depth)
+        im = ax.scatter(s[m], h[m], c=fr[pcol][m] / q, s=1.5, cmap="jet", vmin=-1, vmax=3, rasterized=True)
+        ax.set_xlim(sc - half_s, sc + half_s)
+        ax.set_ylim(depth, -0.01)          # the face on top, the fluid below it
+        ax.set_title(label, fontsize=8)
+        ax.set_aspect("equal")
+    for ax in axs.flat[len(centres):]:
+        ax.set_visible(False)
+    for ax in axs[-1]:
+        ax.set_xlabel("s along the face [m]")
+    for ax in axs[:, 0]:
+        ax.set_ylabel("h below the face [m]")
+    fig.colorbar(im, ax=axs, label="C_p", shrink=0.8)
+    fig.suptitle(suptitle, fontsize=9)
     fig.savefig(Path(path), dpi=110)
     plt.close(fig)

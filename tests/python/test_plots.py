@@ -39,3 +39,21 @@ def test_read_dump_with_refinement(tmp_path):
     assert np.allclose(frames[0]["c_st[1]"], [5.0])                       # id 2 is passive
     assert np.allclose(frames[1]["c_st[1]"], [5.0, 7.0])
     assert np.allclose(frames[1]["x"][:, 0], [0.0, 0.4])
+
+
+def test_plate_coords_follow_the_plate():
+    # a plate of two particles along a 30 deg face, then moved by (0.4, -0.1); a fluid particle
+    # placed 0.3 along the face and 0.05 below it in the moved frame
+    a = np.radians(30.0)
+    t, n = np.array([np.cos(a), np.sin(a)]), np.array([np.sin(a), -np.cos(a)])
+    edge = np.array([1.0, 0.2])
+    plate = np.array([edge + 0.1 * t - 0.02 * n, edge + 0.2 * t - 0.02 * n])
+    d = np.array([0.4, -0.1])
+    fluid = edge + d + 0.3 * t + 0.05 * n
+    xyz = lambda p: np.column_stack([p, np.zeros(len(p))])
+    first = dict(x=xyz(plate), type=np.array([3, 3]))
+    later = dict(x=xyz(np.vstack([plate + d, fluid])), type=np.array([3, 3, 1]))
+    s, h, disp = plots.plate_coords(later, first, edge, t, n)
+    assert np.allclose(disp, d)
+    assert np.allclose([s[2], h[2]], [0.3, 0.05])
+    assert np.allclose(h[:2], -0.02)
