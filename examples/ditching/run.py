@@ -113,6 +113,11 @@ def main(argv=None):
     q = 0.5 * RHO * (U ** 2 + V ** 2)
     keep = (s >= 0.15) & (pk > 0.1 * q)
     up, sd = probes.propagation_speed(s[keep], tp[keep])
+    # the wetted front (first |p| > 5% of q): ahead of the peak by < 1 ms while the root is sharp
+    tw = probes.wet_times(t, P, 0.05 * 0.5 * RHO * (U ** 2 + V ** 2))
+    kw = keep & np.isfinite(tw)
+    up_wet, sd_wet = probes.propagation_speed(s[kw], tw[kw]) if kw.sum() >= 3 else (np.nan, np.nan)
+    local = dict(peak=probes.local_speeds(s[keep], tp[keep], 3), wet=probes.local_speeds(s[kw], tw[kw], 3))
     last = int(np.nonzero(keep)[0][-1]) if keep.any() else n - 1    # the last probe the root reached
     cp_last = float(pk[last] / q)
     cp_pred = theory.cp_peak_ditching(U, V, up)
@@ -139,12 +144,17 @@ def main(argv=None):
     for c in checks:
         print(c.line(), flush=True)
     named = {k: float(pk[pos.index(v)] / q) for k, v in NAMED.items() if v in pos}
+    print(f"INFO  ditching       wetted front: U_P = {up_wet:.2f} +- {sd_wet:.2f} m/s (same probes); local speeds "
+          "over 0.1 m [m/s], peak / wetted front: " +
+          ", ".join(f"{a:.2f}-{b:.2f} m {u:.1f}" + next((f" / {v:.1f}" for c, d, v in local["wet"] if c == a), "")
+                    for a, b, u in local["peak"]), flush=True)
     print(f"INFO  ditching       C_p peak at the last probe reached (s = {pos[last]} m) = {cp_last:.2f}; "
           f"(U+U_P)^2/(U^2+V^2) = {cp_pred:.2f}; named probes C_p max {named}", flush=True)
     print(f"INFO  ditching       particles: active per level {nact}, passive {npas}; total {r['natoms']} "
           f"(paper: 67,000 at 6 levels, 110,000 at 8)", flush=True)
     summary = dict(dim=a.dim, alpha=a.alpha, levels=a.levels, dx_min=dx, c0=a.c0, U_P=up, U_P_sd=sd, cp_last=cp_last,
-                   cp_pred=cp_pred, s_last=pos[last], named_cp=named, wall=wall, active=nact, passive=npas,
+                   cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
+                   local_speeds=local, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
                    peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
@@ -164,6 +174,7 @@ def main(argv=None):
                     f"{'sensor %.1f mm' % (a.sensor*1e3) if a.sensor else 'point'}", fontsize=9)
     ax[0].legend(fontsize=7)
     ax[1].plot(tp * 1e3, s, "o", label="peak arrival")
+    ax[1].plot(tw * 1e3, s, "x", label=f"wetted (|C_p| > 0.05): {up_wet:.1f} m/s")
     b = np.polyfit(tp[keep], s[keep], 1)
     tt = np.linspace(tp[keep].min(), tp[keep].max(), 10)
     ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s")

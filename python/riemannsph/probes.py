@@ -34,6 +34,25 @@ def peak_times(t, p):
     return np.asarray(t)[k], p[k, np.arange(p.shape[1])]
 
 
+def wet_times(t, p, level):
+    """First time each probe column reaches |p| > level (the probe is wetted); nan if never."""
+    p = np.atleast_2d(np.asarray(p, float).T).T
+    hit = np.abs(p) > level
+    first = np.argmax(hit, axis=0)
+    return np.where(hit.any(axis=0), np.asarray(t, float)[first], np.nan)
+
+
+def local_speeds(positions, times, window):
+    """Arrival speed over consecutive windows of 'window' probes: list of (s_lo, s_hi, speed)
+    from the end points of each window (windows overlap by one probe)."""
+    s, t = np.asarray(positions, float), np.asarray(times, float)
+    out = []
+    for a in range(0, len(s) - window + 1, window - 1):
+        b = a + window - 1
+        out.append((float(s[a]), float(s[b]), float((s[b] - s[a]) / (t[b] - t[a]))))
+    return out
+
+
 def propagation_speed(positions, arrival_times):
     """U_P by a linear least-squares fit of position against peak arrival time.
     Returns (U_P, standard deviation of U_P from the fit residuals)."""

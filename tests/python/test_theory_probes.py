@@ -69,3 +69,16 @@ def test_peak_front_recovers_a_parabola():
     for f in fits:
         assert f["k"] == pytest.approx(k, rel=1e-9) and f["s0"] == pytest.approx(U * f["t"], rel=1e-9)
         assert f["resid"] < 1e-12
+
+
+def test_wet_times_and_local_speeds():
+    t = np.linspace(0.0, 1.0, 101)
+    s = np.array([0.1, 0.2, 0.3, 0.4, 0.5])
+    tw = np.array([0.1, 0.3, 0.4, 0.5, 0.55])          # arrival of the wetting at each probe
+    P = np.where(t[:, None] >= tw[None, :], -2.0, 0.0)  # a negative first contact counts too
+    P[:, 4] = 0.0                                       # the last probe stays dry
+    w = probes.wet_times(t, P, 1.0)
+    assert np.allclose(w[:4], tw[:4]) and np.isnan(w[4])
+    loc = probes.local_speeds(s[:4], w[:4], 2)
+    assert [round(v, 6) for _, _, v in loc] == [0.5, 1.0, 1.0]
+    assert loc[0][:2] == (0.1, 0.2) and len(probes.local_speeds(s[:4], w[:4], 3)) == 1
