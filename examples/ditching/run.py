@@ -109,15 +109,24 @@ def main(argv=None):
     P = Pgrid[:, :n]                                                     # the centreline
     tp, pk = probes.peak_times(t, P)
     s = np.array(pos)
-    # past the impact of the trailing edge itself, and reached by the root before t_end
+    # past the impact of the trailing edge itself, reached by the root before t_end, and not past
+    # P16 (0.8 m; the root then nears the leading edge at 1 m, where the jet leaves the plate)
     q = 0.5 * RHO * (U ** 2 + V ** 2)
-    keep = (s >= 0.15) & (pk > 0.1 * q)
+    keep = (s >= 0.15) & (s <= NAMED["P16"] + 1e-9) & (pk > 0.1 * q)
     up, sd = probes.propagation_speed(s[keep], tp[keep])
     # the wetted front (first |p| > 5% of q): ahead of the peak by < 1 ms while the root is sharp
     tw = probes.wet_times(t, P, 0.05 * 0.5 * RHO * (U ** 2 + V ** 2))
     kw = keep & np.isfinite(tw)
     up_wet, sd_wet = probes.propagation_speed(s[kw], tw[kw]) if kw.sum() >= 3 else (np.nan, np.nan)
     local = dict(peak=probes.local_speeds(s[keep], tp[keep], 3), wet=probes.local_speeds(s[kw], tw[kw], 3))
+    # two regimes seen at 5 and 6 levels: first the peak arrives with the wetting (a sharp root);
+    # from a wetted length of about 160 dx_min on, the wetted front runs about 30 dx_min ahead
+    # of a broader peak. A probe is in the second regime when the peak lags by > 10 dx_min at 20 m/s.
+    ahead = keep & np.isfinite(tw) & (tp - tw > 10 * dx / 20.0)
+    first = keep & ~ahead & (s < (s[ahead].min() if ahead.any() else np.inf))
+    fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
+    regimes = dict(sharp=dict(s=s[first].tolist(), U_P=fit(first, tp)),
+                   ahead=dict(s=s[ahead].tolist(), U_P=fit(ahead, tp), U_P_wet=fit(ahead, tw)))
     last = int(np.nonzero(keep)[0][-1]) if keep.any() else n - 1    # the last probe the root reached
     cp_last = float(pk[last] / q)
     cp_pred = theory.cp_peak_ditching(U, V, up)
@@ -144,6 +153,12 @@ def main(argv=None):
     for c in checks:
         print(c.line(), flush=True)
     named = {k: float(pk[pos.index(v)] / q) for k, v in NAMED.items() if v in pos}
+    if ahead.any():
+        r1, r2 = regimes["sharp"], regimes["ahead"]
+        print(f"INFO  ditching       sharp root (peak with the wetting) at s = {r1['s'][0] if r1['s'] else 0:g}-"
+              f"{r1['s'][-1] if r1['s'] else 0:g} m: U_P = {r1['U_P'][0]:.2f} +- {r1['U_P'][1]:.2f} m/s; wetted front "
+              f"ahead of the peak from s = {r2['s'][0]:g} m: peak U_P = {r2['U_P'][0]:.2f} +- {r2['U_P'][1]:.2f}, "
+              f"wetted front {r2['U_P_wet'][0]:.2f} +- {r2['U_P_wet'][1]:.2f} m/s", flush=True)
     print(f"INFO  ditching       wetted front: U_P = {up_wet:.2f} +- {sd_wet:.2f} m/s (same probes); local speeds "
           "over 0.1 m [m/s], peak / wetted front: " +
           ", ".join(f"{a:.2f}-{b:.2f} m {u:.1f}" + next((f" / {v:.1f}" for c, d, v in local["wet"] if c == a), "")
@@ -154,7 +169,7 @@ def main(argv=None):
           f"(paper: 67,000 at 6 levels, 110,000 at 8)", flush=True)
     summary = dict(dim=a.dim, alpha=a.alpha, levels=a.levels, dx_min=dx, c0=a.c0, U_P=up, U_P_sd=sd, cp_last=cp_last,
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
-                   local_speeds=local, named_cp=named, wall=wall, active=nact, passive=npas,
+                   local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
                    peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
@@ -178,6 +193,11 @@ def main(argv=None):
     b = np.polyfit(tp[keep], s[keep], 1)
     tt = np.linspace(tp[keep].min(), tp[keep].max(), 10)
     ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s")
+    for name, m, lab in (("sharp", first, "sharp root"), ("ahead", ahead, "front ahead of the peak")):
+        if m.sum() >= 3 and ahead.any():
+            bb = np.polyfit(tp[m], s[m], 1)
+            tt = np.linspace(tp[m].min(), tp[m].max(), 10)
+            ax[1].plot(tt * 1e3, np.polyval(bb, tt), "--", lw=1, label=f"{lab}: {regimes[name]['U_P'][0]:.1f} m/s")
     ax[1].set_xlabel("peak time [ms]")
     ax[1].set_ylabel("s from the trailing edge [m]")
     ax[1].set_title(f"U_P: seed SPH {ref['sph']}, potential flow {ref['pot']} m/s", fontsize=9)
