@@ -2,7 +2,7 @@
 # The paper-size refined runs (make paper), 2 MPI ranks, with the run times measured here
 # (2-core machine; see the README's table). Writes out/paper/<case>/ and out/paper/report.md.
 #   vertical 4 deg plate, dx0 = 20 mm: 3, 4, 5 levels (2.5, 1.25, 0.625 mm)   ~ 3, 8, 25 min
-#   2D ditching 10 deg, dx0 = 100 mm: 3, 4, 5, 6 levels (down to 1.5625 mm)     ~ 2, 6, 12, 30 min
+#   2D ditching 10 deg, dx0 = 100 mm: 3, 4, 5, 6 levels (down to 1.5625 mm)     ~ 2, 6, 15, 70 min
 #   2D ditching 4 deg, 8 levels (0.390625 mm)                                   several hours (not run here)
 #   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (80 ms)         ~ 2.5 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
