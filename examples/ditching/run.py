@@ -236,7 +236,7 @@ def face_view(sc, out, q, a, dx, panels=12):
                                          f"at s = {s[k]:.3f} m, first row {gap:.2f} dx"))
         print(f"INFO  ditching       t = {d[0] / U * 1e3:.2f} ms: face C_p max {fr['c_st[1]'][k] / q:.2f} at "
               f"s = {s[k]:.3f} m; first fluid row {gap:.2f} dx_min from the face (median over the wetted part)")
-    plots.plate_face_panels(frames, out / "face.png", edge, tng, nrm, centres, half_s=max(0.1, 20 * dx),
+    plots.plate_face_panels(frames, out / "face.png", edge, tng, nrm, centres, half_s=max(0.15, 30 * dx),
                             depth=max(0.06, 10 * dx), q=q,
                             suptitle=f"{a.alpha:g} deg, {a.levels} levels, dx_min = {dx*1e3:.4g} mm: "
                                      "pressure under the face, plate frame (each panel on the peak)")
