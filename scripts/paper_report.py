@@ -19,6 +19,15 @@ def dx0(c):
     return c["dx_min"] * 2 ** c["levels"]
 
 
+def up_sharp(c):
+    """U_P of the sharp-root phase (examples/ditching/run.py): the whole fit where the wetted
+    front never ran ahead of the peak"""
+    r = c.get("regimes", {})
+    if r.get("ahead", {}).get("s") and np.isfinite(r["sharp"]["U_P"][0]):
+        return r["sharp"]["U_P"][0]
+    return c["U_P"]
+
+
 def load(outd):
     cases = {}
     for p in sorted(Path(outd).glob("*/summary.json")):
@@ -48,9 +57,9 @@ def main(argv):
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
-                  "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | C_p last probe | "
-                  "(U+U_P)^2/(U^2+V^2) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | "
+                  "C_p last probe | (U+U_P)^2/(U^2+V^2) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
@@ -59,7 +68,7 @@ def main(argv):
                          f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
                          f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
-                         f"{c['cp_last']:.2f} | {c['cp_pred']:.2f} |")
+                         f"{up_sharp(c):.2f} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} |")
         lines.append("")
     (outd / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -81,10 +90,14 @@ def main(argv):
              and c["probes"][-1] == smax]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
-            ax.loglog([cost(c) for c in s], e, "s-",
+            line, = ax.loglog([cost(c) for c in s], e, "s-",
                       label=f"2D ditching {alpha:g} deg, probes to {smax:g} m: |U_P/{REF_DITCH[alpha]} - 1|")
             for c, ee in zip(s, e):
                 ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=7)
+            es = [abs(up_sharp(c) / REF_DITCH[alpha] - 1) for c in s]
+            if es != e:
+                ax.loglog([cost(c) for c in s], es, "s--", mfc="none", color=line.get_color(),
+                          label="  the same, sharp-root phase only")
     ax.set_xlabel("cost [core-seconds: run time x ranks] (2-core machine)")
     ax.set_ylabel("relative error of U_P")
     ax.legend(fontsize=8)

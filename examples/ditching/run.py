@@ -233,7 +233,7 @@ def face_view(sc, out, q, a, dx, panels=12):
         rows = [h[fluid & (s > b) & (s < b + 0.05) & (h > -dx)].min(initial=np.inf) for b in bins]
         gap = float(np.median(rows) / dx) if rows else float("nan")
         centres.append((fr, float(s[k]), f"t = {d[0] / U * 1e3:.1f} ms: C_p max {fr['c_st[1]'][k] / q:.2f} "
-                                         f"at s = {s[k]:.3f} m, first row {gap:.2f} dx"))
+                                         f"at s = {s[k]:.3f} m\nfirst fluid row {gap:.2f} dx_min from the face"))
         print(f"INFO  ditching       t = {d[0] / U * 1e3:.2f} ms: face C_p max {fr['c_st[1]'][k] / q:.2f} at "
               f"s = {s[k]:.3f} m; first fluid row {gap:.2f} dx_min from the face (median over the wetted part)")
     plots.plate_face_panels(frames, out / "face.png", edge, tng, nrm, centres, half_s=max(0.15, 30 * dx),

@@ -113,9 +113,9 @@ def plate_face_panels(frames, path, edge0, tangent, normal, centres, half_s=0.1,
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    nc = min(4, len(centres))
+    nc = min(3, len(centres))
     nr = -(-len(centres) // nc)
-    fig, axs = plt.subplots(nr, nc, figsize=(4.2 * nc, 2.6 * nr), squeeze=False)
+    fig, axs = plt.subplots(nr, nc, figsize=(5.2 * nc, 2.3 * nr + 0.6), squeeze=False)
     for ax, (fr, sc, label) in zip(axs.flat, centres):
         s, h, _ = plate_coords(fr, frames[0], edge0, tangent, normal, plate_type)
         m = ~np.isin(fr["type"], wall_types) & (np.abs(s - sc) < half_s) & (h > -0.01) & (h < depth)
