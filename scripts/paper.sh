@@ -3,6 +3,8 @@
 # (2-core machine; see the README's table). Writes out/paper/<case>/ and out/paper/report.md.
 #   vertical 4 deg plate, dx0 = 20 mm: 3, 4, 5 levels (2.5, 1.25, 0.625 mm)   ~ 3, 8, 25 min
 #   2D ditching 10 deg, dx0 = 100 mm: 3, 4, 5, 6 levels (down to 1.5625 mm)     ~ 2, 6, 15, 70 min
+#   2D ditching 4 deg, 4, 5 levels, probes to P16 (0.8 m)                       ~ 7, 24 min (1 rank)
+#   2D ditching 4 deg, 6 levels (1.5625 mm), probes to 0.5 m                   ~ 35 min
 #   2D ditching 4 deg, 8 levels (0.390625 mm)                                   several hours (not run here)
 #   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (80 ms)         ~ 2.5 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
@@ -22,6 +24,8 @@ for L in 3 4 5; do
   run v4_$L examples/plate4deg/run.py --levels $L --dx "$(python3 -c "print(0.02 / 2**$L)")"
 done
 for L in 3 4 5 6; do run dit10_$L examples/ditching/run.py --levels $L; done
+for L in 4 5; do run dit4_$L examples/ditching/run.py --alpha 4 --levels $L --smax 0.8; done
+run dit4_6 examples/ditching/run.py --alpha 4 --levels 6
 run dit4_8 examples/ditching/run.py --alpha 4 --levels 8
 run dit10_3d_5 examples/ditching/run.py --dim 3 --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8 --tend 0.08
 run dit10_2d_5_p16 examples/ditching/run.py --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8   # 2D at the 3D dx_min

@@ -115,7 +115,7 @@ def main(argv=None):
     keep = (s >= 0.15) & (s <= NAMED["P16"] + 1e-9) & (pk > 0.1 * q)
     up, sd = probes.propagation_speed(s[keep], tp[keep])
     # the wetted front (first |p| > 5% of q): ahead of the peak by < 1 ms while the root is sharp
-    tw = probes.wet_times(t, P, 0.05 * 0.5 * RHO * (U ** 2 + V ** 2))
+    tw = probes.wet_times(t, P, 0.05 * q)
     kw = keep & np.isfinite(tw)
     up_wet, sd_wet = probes.propagation_speed(s[kw], tw[kw]) if kw.sum() >= 3 else (np.nan, np.nan)
     local = dict(peak=probes.local_speeds(s[keep], tp[keep], 3), wet=probes.local_speeds(s[kw], tw[kw], 3))
