@@ -122,8 +122,7 @@ def main(argv=None):
     # two regimes seen at 5 and 6 levels: first the peak arrives with the wetting (a sharp root);
     # from a wetted length of about 160 dx_min on, the wetted front runs about 30 dx_min ahead
     # of a broader peak. A probe is in the second regime when the peak lags by > 10 dx_min at 20 m/s.
-    ahead = keep & np.isfinite(tw) & (tp - tw > 10 * dx / 20.0)
-    first = keep & ~ahead & (s < (s[ahead].min() if ahead.any() else np.inf))
+    first, ahead = probes.root_regimes(s, tp, tw, keep, lag=10 * dx / 20.0)
     fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
     regimes = dict(sharp=dict(s=s[first].tolist(), U_P=fit(first, tp)),
                    ahead=dict(s=s[ahead].tolist(), U_P=fit(ahead, tp), U_P_wet=fit(ahead, tw)))

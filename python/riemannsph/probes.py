@@ -53,6 +53,17 @@ def local_speeds(positions, times, window):
     return out
 
 
+def root_regimes(positions, peak_t, wet_t, keep, lag):
+    """Split the probes (mask keep) into the sharp-root phase, where the peak arrives within 'lag'
+    of the wetting, and the later phase from the first probe whose peak lags by more: returns
+    the two masks (sharp, ahead). Probes never wetted count as sharp."""
+    s, tp, tw = (np.asarray(a, float) for a in (positions, peak_t, wet_t))
+    keep = np.asarray(keep, bool)
+    ahead = keep & np.isfinite(tw) & (tp - tw > lag)
+    start = s[ahead].min() if ahead.any() else np.inf
+    return keep & ~ahead & (s < start), ahead
+
+
 def propagation_speed(positions, arrival_times):
     """U_P by a linear least-squares fit of position against peak arrival time.
     Returns (U_P, standard deviation of U_P from the fit residuals)."""

@@ -82,3 +82,16 @@ def test_wet_times_and_local_speeds():
     loc = probes.local_speeds(s[:4], w[:4], 2)
     assert [round(v, 6) for _, _, v in loc] == [0.5, 1.0, 1.0]
     assert loc[0][:2] == (0.1, 0.2) and len(probes.local_speeds(s[:4], w[:4], 3)) == 1
+
+
+def test_root_regimes_split_at_the_first_late_peak():
+    s = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    tw = np.array([1.0, 2.0, 3.0, 4.0, 5.0, np.nan])
+    tp = tw + np.array([0.1, 0.2, 0.1, 2.0, 0.3, 0.0])     # 0.4 m lags; 0.6 m never wetted
+    tp[5] = 7.0
+    keep = s >= 0.2
+    sharp, ahead = probes.root_regimes(s, tp, tw, keep, lag=1.0)
+    assert sharp.tolist() == [False, True, True, False, False, False]   # only before the first late peak
+    assert ahead.tolist() == [False, False, False, True, False, False]
+    sharp, ahead = probes.root_regimes(s, tw + 0.1, tw, keep, lag=1.0)
+    assert not ahead.any() and sharp.tolist() == [False, True, True, True, True, True]
