@@ -23,7 +23,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from riemannsph import probes, theory  # noqa: E402
+from riemannsph import plots, probes, theory  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
 from riemannsph.runner import mpi_world  # noqa: E402
 from riemannsph.scenes import PlateScene  # noqa: E402
@@ -117,13 +117,13 @@ def main(argv=None):
     # the wetted front (first |p| > 5% of q): ahead of the peak by < 1 ms while the root is sharp
     tw = probes.wet_times(t, P, 0.05 * q)
     kw = keep & np.isfinite(tw)
-    up_wet, sd_wet = probes.propagation_speed(s[kw], tw[kw]) if kw.sum() >= 3 else (np.nan, np.nan)
+    fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
+    up_wet, sd_wet = fit(kw, tw)
     local = dict(peak=probes.local_speeds(s[keep], tp[keep], 3), wet=probes.local_speeds(s[kw], tw[kw], 3))
     # two regimes seen at 5 and 6 levels: first the peak arrives with the wetting (a sharp root);
     # from a wetted length of about 160 dx_min on, the wetted front runs about 30 dx_min ahead
     # of a broader peak. A probe is in the second regime when the peak lags by > 10 dx_min at 20 m/s.
     first, ahead = probes.root_regimes(s, tp, tw, keep, lag=10 * dx / 20.0)
-    fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
     regimes = dict(sharp=dict(s=s[first].tolist(), U_P=fit(first, tp)),
                    ahead=dict(s=s[ahead].tolist(), U_P=fit(ahead, tp), U_P_wet=fit(ahead, tw)))
     last = int(np.nonzero(keep)[0][-1]) if keep.any() else n - 1    # the last probe the root reached
@@ -213,15 +213,14 @@ def main(argv=None):
     return finish(checks, a.report)
 
 
-def face_view(sc, out, q, a, dx, panels=12):
-    """2D: the flow under the face in the plate's frame at up to 'panels' instants of the second
+def face_view(sc, out, q, a, dx, npanels=12):
+    """2D: the flow under the face in the plate's frame at up to 'npanels' instants of the second
     half of the run, each centred on the largest face pressure (the spray root)."""
-    from riemannsph import plots
     frames = plots.read_dump(out / "snap.dump", columns=("c_st[1]", "i_rsph_apr"))
     _, edge, tng, nrm = sc.plate_particles()    # nrm: from the face into the fluid
     late = frames[len(frames) // 2:]
-    pick = [late[int(k)] for k in np.unique(np.linspace(0, len(late) - 1, panels).round())]
-    centres = []
+    pick = [late[int(k)] for k in np.unique(np.linspace(0, len(late) - 1, npanels).round())]
+    panels = []
     for fr in pick:
         s, h, d = plots.plate_coords(fr, frames[0], edge, tng, nrm)
         fluid = ~np.isin(fr["type"], (2, 3))
@@ -231,11 +230,11 @@ def face_view(sc, out, q, a, dx, panels=12):
         bins = np.arange(0.05, s[k] - 0.05, 0.05)
         rows = [h[fluid & (s > b) & (s < b + 0.05) & (h > -dx)].min(initial=np.inf) for b in bins]
         gap = float(np.median(rows) / dx) if rows else float("nan")
-        centres.append((fr, float(s[k]), f"t = {d[0] / U * 1e3:.1f} ms: C_p max {fr['c_st[1]'][k] / q:.2f} "
-                                         f"at s = {s[k]:.3f} m\nfirst fluid row {gap:.2f} dx_min from the face"))
+        panels.append((fr, s, h, float(s[k]), f"t = {d[0] / U * 1e3:.1f} ms: C_p max {fr['c_st[1]'][k] / q:.2f} "
+                                               f"at s = {s[k]:.3f} m\nfirst fluid row {gap:.2f} dx_min from the face"))
         print(f"INFO  ditching       t = {d[0] / U * 1e3:.2f} ms: face C_p max {fr['c_st[1]'][k] / q:.2f} at "
               f"s = {s[k]:.3f} m; first fluid row {gap:.2f} dx_min from the face (median over the wetted part)")
-    plots.plate_face_panels(frames, out / "face.png", edge, tng, nrm, centres, half_s=max(0.15, 30 * dx),
+    plots.plate_face_panels(panels, out / "face.png", half_s=max(0.15, 30 * dx),
                             depth=max(0.06, 10 * dx), q=q,
                             suptitle=f"{a.alpha:g} deg, {a.levels} levels, dx_min = {dx*1e3:.4g} mm: "
                                      "pressure under the face, plate frame (each panel on the peak)")

@@ -106,25 +106,24 @@ def plate_coords(frame, first, edge0, tangent, normal, plate_type=3):
     return r @ np.asarray(tangent), r @ np.asarray(normal), d
 
 
-def plate_face_panels(frames, path, edge0, tangent, normal, centres, half_s=0.1, depth=0.08,
-                      q=1.0, plate_type=3, wall_types=(2, 3), pcol="c_st[1]", suptitle=""):
-    """2D: the fluid under a moving plate in the plate's frame (plate_coords), one panel per
-    (frame, s at the panel's centre, title) in centres, coloured by p/q; frames[0] is the start."""
+def plate_face_panels(panels, path, half_s=0.1, depth=0.08, q=1.0, wall_types=(2, 3), pcol="c_st[1]",
+                      suptitle=""):
+    """2D: the fluid under a moving plate, one panel per (frame, s, h, s at the centre, title) in
+    panels, with s, h the frame's plate coordinates (plate_coords), coloured by p/q."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    nc = min(3, len(centres))
-    nr = -(-len(centres) // nc)
+    nc = min(3, len(panels))
+    nr = -(-len(panels) // nc)
     fig, axs = plt.subplots(nr, nc, figsize=(5.2 * nc, 2.3 * nr + 0.6), squeeze=False)
-    for ax, (fr, sc, label) in zip(axs.flat, centres):
-        s, h, _ = plate_coords(fr, frames[0], edge0, tangent, normal, plate_type)
+    for ax, (fr, s, h, sc, label) in zip(axs.flat, panels):
         m = ~np.isin(fr["type"], wall_types) & (np.abs(s - sc) < half_s) & (h > -0.01) & (h < depth)
         im = ax.scatter(s[m], h[m], c=fr[pcol][m] / q, s=1.5, cmap="jet", vmin=-1, vmax=3, rasterized=True)
         ax.set_xlim(sc - half_s, sc + half_s)
         ax.set_ylim(depth, -0.01)          # the face on top, the fluid below it
         ax.set_title(label, fontsize=8)
         ax.set_aspect("equal")
-    for ax in axs.flat[len(centres):]:
+    for ax in axs.flat[len(panels):]:
         ax.set_visible(False)
     for ax in axs[-1]:
         ax.set_xlabel("s along the face [m]")

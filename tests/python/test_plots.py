@@ -41,7 +41,7 @@ def test_read_dump_with_refinement(tmp_path):
     assert np.allclose(frames[1]["x"][:, 0], [0.0, 0.4])
 
 
-def test_plate_coords_follow_the_plate():
+def test_plate_coords_follow_the_plate(tmp_path):
     # a plate of two particles along a 30 deg face, then moved by (0.4, -0.1); a fluid particle
     # placed 0.3 along the face and 0.05 below it in the moved frame
     a = np.radians(30.0)
@@ -57,3 +57,6 @@ def test_plate_coords_follow_the_plate():
     assert np.allclose(disp, d)
     assert np.allclose([s[2], h[2]], [0.3, 0.05])
     assert np.allclose(h[:2], -0.02)
+    later["c_st[1]"] = np.array([0.0, 0.0, 2.0])
+    plots.plate_face_panels([(later, s, h, 0.3, "one panel")], tmp_path / "f.png", half_s=0.1, depth=0.1)
+    assert (tmp_path / "f.png").stat().st_size > 1000
