@@ -33,6 +33,14 @@ TARGET = {10.0: dict(sph=23.9, pot=23.6), 4.0: dict(sph=41.7, pot=47.3)}
 NAMED = {"P4": 0.2, "P8": 0.4, "P16": 0.8}
 
 
+def newest_restart(out):
+    """the newer of the two alternating restart files of a run in out"""
+    files = [p for p in (out / "restart.a", out / "restart.b") if p.is_file()]
+    if not files:
+        raise SystemExit(f"--resume: no restart file in {out} (the first run needs --restart-every N)")
+    return str(max(files, key=lambda p: p.stat().st_mtime))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--alpha", type=float, default=10.0)
@@ -45,6 +53,8 @@ def main(argv=None):
     ap.add_argument("--zwidth", type=float, default=3.0, help="3D: tank extent across the motion (m)")
     ap.add_argument("--nest", type=float, default=3.0,
                     help="box l-1 exceeds box l by this many level-(l-1) kernel radii (>= 2.5)")
+    ap.add_argument("--margin", type=float, default=3.0,
+                    help="the finest box exceeds the plate by this many finest kernel radii")
     ap.add_argument("--c0", type=float, default=1480.0)
     ap.add_argument("--limiter", default="", help="pair rsph limiter (default minmod)")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
@@ -57,6 +67,11 @@ def main(argv=None):
     ap.add_argument("--tol", type=float, default=0.05, help="U_P tolerance against the seed's SPH value")
     ap.add_argument("--balance", type=int, default=500,
                     help="under MPI: fix balance (rcb, weighted by neighbour count) every this many steps")
+    ap.add_argument("--restart-every", type=int, default=0,
+                    help="write restart files (restart.a/.b in --out, alternating) every this many steps")
+    ap.add_argument("--resume", nargs="?", const="auto", default=None,
+                    help="continue an interrupted run in --out from its newest restart file (or the "
+                         "file given); same options as the first run; the probe record is kept whole")
     ap.add_argument("--snapshots", type=int, default=0,
                     help="2D: dump the field this many times and draw the flow under the face (face.png)")
     ap.add_argument("--analyse-only", action="store_true",
@@ -78,12 +93,15 @@ def main(argv=None):
     t_end = a.tend or t_end
     comm = mpi_world()
     root = comm is None or comm.rank == 0
+    resume = ""
+    if a.resume and not a.analyse_only:
+        resume = a.resume if a.resume != "auto" else newest_restart(out)
     sc = PlateScene(L=1.0, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
                     edge_x=-a.width / 2 + 2.0, levels=a.levels, probes=pos * len(wrows),
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest, shift_uref=a.uref, limiter=a.limiter,
+                    box_nest=a.nest, box_margin=a.margin, restart_every=a.restart_every, resume=resume, shift_uref=a.uref, limiter=a.limiter,
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "
@@ -94,7 +112,7 @@ def main(argv=None):
     else:
         t0 = time.perf_counter()
         r = sc.run(comm=comm)
-        wall = time.perf_counter() - t0
+        wall = time.perf_counter() - t0 + r.pop("wall_before", 0.0)
     if not root:
         return 0
     nprocs = r.pop("nprocs", 1 if comm is None else comm.size)

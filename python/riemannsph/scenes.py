@@ -14,6 +14,50 @@ import numpy as np
 from .runner import open_lammps
 
 
+def _probe_rows(path):
+    """(header lines, data lines) of a probe file; [] and [] if it does not exist"""
+    if not path.is_file():
+        return [], []
+    lines = path.read_text().splitlines(keepends=True)
+    return [x for x in lines if x.startswith("#")], [x for x in lines if x.strip() and not x.startswith("#")]
+
+
+def wall_at_step(out, step):
+    """Run time (s) of the earlier run(s) at a restart step, from wall.dat (written with the
+    restart files); 0 with a warning-free fallback when it was not recorded."""
+    path = Path(out) / "wall.dat"
+    if not path.is_file():
+        return 0.0
+    found = 0.0
+    for line in path.read_text().splitlines():
+        f = line.split()
+        if len(f) == 2 and not line.startswith("#") and int(float(f[0])) == step:
+            found = float(f[1])     # the last record of that step: the run the restart came from
+    return found
+
+
+def fold_probe_segment(out, t_cut=None):
+    """Keep one probe record across resumed runs: the rows of a resumed segment
+    (probes.segment.dat) replace those of probes.dat from the segment's first time on;
+    with t_cut (the time of the restart about to be read), rows after it are dropped,
+    as the run is about to compute them again."""
+    out = Path(out)
+    main, seg = out / "probes.dat", out / "probes.segment.dat"
+    head, rows = _probe_rows(main)
+    head2, rows2 = _probe_rows(seg)
+    if rows2:
+        t_first = float(rows2[0].split()[0])
+        rows = [x for x in rows if float(x.split()[0]) < t_first] + rows2
+        head = head or head2
+    if t_cut is not None:
+        rows = [x for x in rows if float(x.split()[0]) <= t_cut * (1 + 1e-9)]
+    if head or rows:
+        tmp = main.with_suffix(".tmp")
+        tmp.write_text("".join(head + rows))
+        tmp.replace(main)
+    seg.unlink(missing_ok=True)
+
+
 @dataclass
 class PlateScene:
     L: float = 0.64                 # plate length along its face (m)
@@ -45,6 +89,8 @@ class PlateScene:
     #                                 finest spacing, the tank is filled at dx * 2**levels
     box_margin: float = 3.0         # finest box: plate bounding box + this many finest kernel radii
     box_nest: float = 3.0           # box l-1 exceeds box l by this many level-(l-1) kernel radii
+    restart_every: int = 0          # write restart files every this many steps (two, alternating)
+    resume: str = ""                # continue from this restart file of an earlier run in 'out'
     balance: int = 0                # rebalance the ranks (fix balance rcb) every this many steps
     #                                 and at the start, as the refinement moves (0: never)
 
@@ -67,6 +113,11 @@ class PlateScene:
             out.append((l, lo - m, hi + m))
             m += self.box_nest * R(l - 1)
         return sorted(out)
+
+    def initial_state_commands(self):
+        return (f"set group all sph/rho {self.rho0}\n"
+                f"set group all volume {self.dx0 ** self.dim}\n"
+                f"set group plate volume {self.dx ** self.dim}")
 
     def apr_commands(self):
         if self.levels == 0:
@@ -191,14 +242,36 @@ create_atoms 2 region walls
         out = Path(self.out)
         if comm is None or comm.rank == 0:
             out.mkdir(parents=True, exist_ok=True)
-        lmp = open_lammps(comm=comm, screen=screen, log=str(out / "log.lammps"))
-        lmp.commands_string(self.commands())
+        if self.resume:
+            if self.snapshots:
+                raise ValueError("snapshots cannot be combined with resume (the dump would repeat frames)")
+            if not Path(self.resume).is_file():
+                raise FileNotFoundError(f"restart file {self.resume} not found")
+            # the log goes on in the same file; the earlier part stays
+            lmp = open_lammps(comm=comm, screen=screen, log=None)
+            lmp.command(f"log {out / 'log.lammps'} append")
+            lmp.command(f"read_restart {self.resume}")
+            t0 = lmp.extract_global("atime")
+            wall_before = wall_at_step(out, lmp.extract_global("ntimestep"))
+            if comm is None or comm.rank == 0:
+                fold_probe_segment(out, t0)
+            if comm is not None:
+                comm.Barrier()
+            # fix rsph/apr and fix rsph/probe take the positions at t = 0: the restart of
+            # fix rsph/body keeps its displacement since then
+            pfile = out / "probes.segment.dat"
+        else:
+            lmp = open_lammps(comm=comm, screen=screen, log=str(out / "log.lammps"))
+            lmp.commands_string(self.commands())
+            pfile = out / "probes.dat"
+            wall_before = 0.0
         pts, edge, t, n_fluid = self.plate_particles()
-        # every rank passes the whole list; each keeps the atoms in its sub-domain
-        xyz = (pts if self.dim == 3 else np.column_stack([pts, np.zeros(len(pts))])).ravel().tolist()
-        lmp.create_atoms(len(pts), None, [3] * len(pts), xyz)
-        if lmp.get_natoms() == 0 or lmp.extract_global("natoms") < len(pts):
-            raise RuntimeError("plate particles were not created")
+        if not self.resume:
+            # every rank passes the whole list; each keeps the atoms in its sub-domain
+            xyz = (pts if self.dim == 3 else np.column_stack([pts, np.zeros(len(pts))])).ravel().tolist()
+            lmp.create_atoms(len(pts), None, [3] * len(pts), xyz)
+            if lmp.get_natoms() == 0 or lmp.extract_global("natoms") < len(pts):
+                raise RuntimeError("plate particles were not created")
         if self.dim == 2:
             probes = " ".join(f"{s:.10g}" for s in self.probes)
         else:
@@ -212,9 +285,7 @@ create_atoms 2 region walls
         lmp.commands_string(f"""
 group water type 1
 group plate type 3
-set group all sph/rho {self.rho0}
-set group all volume {self.dx0 ** self.dim}
-set group plate volume {self.dx ** self.dim}
+{"" if self.resume else self.initial_state_commands()}
 pair_style rsph{" limiter " + self.limiter if self.limiter else ""}
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
@@ -223,7 +294,7 @@ fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t 
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}
 {f"fix bal all balance {int(self.balance)} 1.05 rcb weight neigh 1.0" if self.balance else ""}
-fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {out / 'probes.dat'}
+fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {pfile}
 compute st water rsph/atom
 {self.pmax_commands(out)}
 thermo_style custom step time dt atoms f_body[2] f_int[1] cpu
@@ -232,6 +303,12 @@ thermo_modify flush yes
 variable tnow equal time
 fix stop all halt 1 v_tnow >= {self.end_time()} error continue
 """)
+        if self.restart_every > 0:
+            n = int(self.restart_every)
+            lmp.command(f"restart {n} {out / 'restart.a'} {out / 'restart.b'}")
+            # the run time so far at each restart step, for the run time of a resumed run
+            lmp.command(f'fix wall all print {n} "$(step) $(cpu+{wall_before:.6f}:%.3f)" '
+                        f"append {out / 'wall.dat'} screen no")
         if self.snapshots > 0:
             dt = 0.375 * self.layers * self.dx / self.c0     # the CFL step before the run sets it
             every = max(1, int(self.end_time() / dt / self.snapshots))
@@ -239,7 +316,7 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
             lmp.command(f"dump snap all custom {every} {out / 'snap.dump'} {cols}")
         lmp.command("run 100000000")
         res = dict(natoms=lmp.get_natoms(), steps=lmp.extract_global("ntimestep"),
-                   time=lmp.extract_global("atime"))
+                   time=lmp.extract_global("atime"), wall_before=wall_before)
         n = lmp.extract_global("nlocal")
         x = np.array(lmp.numpy.extract_atom("x")[:n, :3])
         typ = np.array(lmp.numpy.extract_atom("type")[:n])
@@ -258,7 +335,9 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
             res["finite"] = bool(comm.allreduce(int(not res["finite"])) == 0)
             # particles per rank at the end, largest over mean (the load imbalance)
             res["imbalance"] = comm.allreduce(n, op=MPI.MAX) * comm.size / comm.allreduce(n)
-        lmp.close()
+        lmp.close()    # closes the probe file
+        if self.resume and (comm is None or comm.rank == 0):
+            fold_probe_segment(out)
         return res
 
     def count_inside(self, xf, time, depth=0.25):

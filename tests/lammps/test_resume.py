@@ -1,0 +1,61 @@
+"""A plate run resumed from one of its restart files gives the uninterrupted run's probe record,
+particles and run-time bookkeeping (nothing lost, nothing counted twice).
+
+The resumed run sorts its atoms and builds its neighbour lists afresh at the restart step, so
+its pair sums run in another order: round-off differences, which the contact of the fluid with
+the plate amplifies (the adaptive step follows the largest acceleration, and a dry probe
+point jumps when a particle enters its kernel). The record up to the restart is compared
+exactly, the rest through what the analysis uses: peaks and impulses per probe."""
+import shutil
+
+import numpy as np
+import pytest
+
+from riemannsph.scenes import PlateScene, fold_probe_segment, wall_at_step
+
+
+def scene(out, **kw):
+    # ditching-like: horizontal and vertical speed, one refinement level riding on the plate
+    return PlateScene(L=0.3, alpha=10.0, U=1.5, Uh=10.0, c0=100.0, dx=0.01, width=1.2, depth=0.3,
+                      edge_x=-0.3, levels=1, probes=[0.05, 0.1, 0.15, 0.2], sensor=0.02, t_end=0.04,
+                      restart_every=100, out=str(out), **kw)
+
+
+def test_resumed_run_equals_the_uninterrupted_one(tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    ra = scene(a).run()
+    assert ra["steps"] > 200                     # restarts at steps 100 (restart.a) and 200 (.b)
+    shutil.copytree(a, b)
+    (b / "restart.b").unlink()                   # as if the run had died between steps 100 and 200
+    rb = scene(b, resume=str(b / "restart.a")).run()
+    pa, pb = np.loadtxt(a / "probes.dat"), np.loadtxt(b / "probes.dat")
+    assert pa.shape == pb.shape and np.abs(pa[:, 1:]).max() > 1e3    # one row per step, wetted
+    assert np.array_equal(pa[:101], pb[:101])    # steps 0..100 kept as written
+    assert np.abs(pb[:, 0] - pa[:, 0]).max() < 1e-4 * pa[-1, 0]
+    np.testing.assert_allclose(pb[:, 1:].max(0), pa[:, 1:].max(0), rtol=1e-4)
+    imp = lambda p: np.trapezoid(p[:, 1:], p[:, 0], axis=0)     # noqa: E731
+    np.testing.assert_allclose(imp(pb), imp(pa), rtol=2e-3)
+    assert not (b / "probes.segment.dat").exists()
+    assert (rb["natoms"], rb["steps"]) == (ra["natoms"], ra["steps"])
+    assert rb["time"] == pytest.approx(ra["time"], rel=1e-4)
+    # the run time of the first part up to step 100 is carried into the resumed one
+    assert rb["wall_before"] == pytest.approx(wall_at_step(a, 100)) and rb["wall_before"] > 0
+    log_a, log_b = (a / "log.lammps").read_text(), (b / "log.lammps").read_text()
+    assert log_b.startswith(log_a) and "read_restart" in log_b[len(log_a):]    # the log goes on
+
+
+def test_resume_refuses_bad_input(tmp_path):
+    with pytest.raises(FileNotFoundError, match="not found"):
+        scene(tmp_path, resume=str(tmp_path / "nothing")).run()
+    with pytest.raises(ValueError, match="snapshots"):
+        scene(tmp_path, resume=str(tmp_path / "nothing"), snapshots=3).run()
+
+
+def test_fold_probe_segment(tmp_path):
+    (tmp_path / "probes.dat").write_text("# time p1\n1 10\n2 20\n3 30\n4 40\n")
+    fold_probe_segment(tmp_path, t_cut=2.0)      # resuming from t = 2: rows after it will come again
+    assert (tmp_path / "probes.dat").read_text() == "# time p1\n1 10\n2 20\n"
+    (tmp_path / "probes.segment.dat").write_text("# time p1\n2 21\n3 31\n")
+    fold_probe_segment(tmp_path)                 # the segment replaces the rows from its first time on
+    assert (tmp_path / "probes.dat").read_text() == "# time p1\n1 10\n2 21\n3 31\n"
+    assert not (tmp_path / "probes.segment.dat").exists()
