@@ -8,7 +8,8 @@
 #   2D ditching 4 deg, 8 levels (0.390625 mm)                                   several hours (not run here)
 #   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (80 ms)         ~ 2.5 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
-# CASES="v4_3 dit10_6" make paper runs a subset.
+# CASES="v4_3 dit10_6" make paper runs a subset. The ditching runs write restart files every
+# 1000 steps; RESUME=1 continues an interrupted case from its newest one (same options).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 OUTD=${OUTD:-out/paper}
@@ -17,8 +18,12 @@ NP=${NP:-2}
 mkdir -p "$OUTD"
 run() { name=$1; shift
         case " ${CASES:-all} " in *" all "*|*" $name "*) ;; *) return ;; esac
-        echo "== $name: $*"
-        mpirun -np "$NP" --oversubscribe "$PY" "$@" --report "" --out "$OUTD/$name" \
+        extra=()
+        case "$1" in examples/ditching/*) extra=(--restart-every 1000)
+          if [ -n "${RESUME:-}" ] && ls "$OUTD/$name"/restart.? >/dev/null 2>&1; then extra+=(--resume); fi ;;
+        esac
+        echo "== $name: $* ${extra[*]}"
+        mpirun -np "$NP" --oversubscribe "$PY" "$@" "${extra[@]}" --report "" --out "$OUTD/$name" \
           || echo "case $name: a check failed (see above)"; }
 for L in 3 4 5; do
   run v4_$L examples/plate4deg/run.py --levels $L --dx "$(python3 -c "print(0.02 / 2**$L)")"

@@ -55,6 +55,8 @@ def main(argv=None):
                     help="box l-1 exceeds box l by this many level-(l-1) kernel radii (>= 2.5)")
     ap.add_argument("--margin", type=float, default=3.0,
                     help="the finest box exceeds the plate by this many finest kernel radii")
+    ap.add_argument("--below", type=float, default=0.0,
+                    help="the boxes reach this many more finest kernel radii below the plate")
     ap.add_argument("--c0", type=float, default=1480.0)
     ap.add_argument("--limiter", default="", help="pair rsph limiter (default minmod)")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
@@ -101,7 +103,7 @@ def main(argv=None):
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest, box_margin=a.margin, restart_every=a.restart_every, resume=resume, shift_uref=a.uref, limiter=a.limiter,
+                    box_nest=a.nest, box_margin=a.margin, box_below=a.below, restart_every=a.restart_every, resume=resume, shift_uref=a.uref, limiter=a.limiter,
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "

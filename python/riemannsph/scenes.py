@@ -89,6 +89,8 @@ class PlateScene:
     #                                 finest spacing, the tank is filled at dx * 2**levels
     box_margin: float = 3.0         # finest box: plate bounding box + this many finest kernel radii
     box_nest: float = 3.0           # box l-1 exceeds box l by this many level-(l-1) kernel radii
+    box_below: float = 0.0          # every box reaches this many more finest kernel radii below
+    #                                 the plate (the flow under the wetted face, ditching)
     restart_every: int = 0          # write restart files every this many steps (two, alternating)
     resume: str = ""                # continue from this restart file of an earlier run in 'out'
     balance: int = 0                # rebalance the ranks (fix balance rcb) every this many steps
@@ -109,8 +111,10 @@ class PlateScene:
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         R = lambda l: self.layers * self.dx0 / 2 ** l     # kernel radius of level l
         out, m = [], self.box_margin * R(self.levels)
+        below = np.zeros(self.dim)
+        below[1] = self.box_below * R(self.levels)
         for l in range(self.levels, 0, -1):
-            out.append((l, lo - m, hi + m))
+            out.append((l, lo - m - below, hi + m))
             m += self.box_nest * R(l - 1)
         return sorted(out)
 

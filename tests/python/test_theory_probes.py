@@ -95,3 +95,18 @@ def test_root_regimes_split_at_the_first_late_peak():
     assert ahead.tolist() == [False, False, False, True, False, False]
     sharp, ahead = probes.root_regimes(s, tw + 0.1, tw, keep, lag=1.0)
     assert not ahead.any() and sharp.tolist() == [False, True, True, True, True, True]
+
+
+def test_plate_boxes_nest_and_deepen_below():
+    from riemannsph.scenes import PlateScene
+    kw = dict(L=1.0, alpha=10.0, dx=0.00625, levels=4, width=20.0, edge_x=-8.0)
+    base, deep = PlateScene(**kw).boxes(), PlateScene(box_below=5.0, **kw).boxes()
+    pts = PlateScene(**kw).plate_particles()[0]
+    R = 4 * 0.00625                               # finest kernel radius (2D: 4 dx)
+    for (l, lo, hi), (_, lo2, hi2) in zip(base, deep):
+        assert np.allclose(hi2, hi) and lo2[0] == pytest.approx(lo[0])     # only the bottom moves
+        assert lo2[1] == pytest.approx(lo[1] - 5 * R)
+    fine = base[-1]
+    assert fine[0] == 4 and fine[1][1] == pytest.approx(pts[:, 1].min() - 3 * R)   # margin 3 R
+    for (_, lo, hi), (_, lo_in, hi_in) in zip(deep[:-1], deep[1:]):   # each box holds the next finer
+        assert (lo < lo_in).all() and (hi > hi_in).all()
