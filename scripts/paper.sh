@@ -8,6 +8,8 @@
 #   2D ditching 4 deg, 8 levels (0.390625 mm)                                   several hours (not run here)
 #   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (80 ms)         ~ 2.5 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
+#   2D ditching 10 deg with boxes 8 R deep under the plate (--below 5): 4, 5 levels;
+#     6 levels with probes to 0.35 m; 4 deg, 5 levels, to P16                   ~ 10, 45, 70, 45 min
 # CASES="v4_3 dit10_6" make paper runs a subset. The ditching runs write restart files every
 # 1000 steps; RESUME=1 continues an interrupted case from its newest one (same options).
 set -uo pipefail
@@ -34,4 +36,7 @@ run dit4_6 examples/ditching/run.py --alpha 4 --levels 6
 run dit4_8 examples/ditching/run.py --alpha 4 --levels 8
 run dit10_3d_5 examples/ditching/run.py --dim 3 --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8 --tend 0.08
 run dit10_2d_5_p16 examples/ditching/run.py --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8   # 2D at the 3D dx_min
+for L in 4 5; do run dit10_${L}_deep examples/ditching/run.py --levels $L --below 5; done
+run dit10_6_deep examples/ditching/run.py --levels 6 --below 5 --smax 0.35
+run dit4_5_deep examples/ditching/run.py --alpha 4 --levels 5 --smax 0.8 --below 5
 "$PY" scripts/paper_report.py "$OUTD"

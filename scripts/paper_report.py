@@ -28,6 +28,19 @@ def up_sharp(c):
     return c["U_P"]
 
 
+def layout(c):
+    """the refinement boxes of a ditching run: (margin, below, nest) in kernel radii"""
+    b = c.get("box", {})
+    return (b.get("margin", 3.0), b.get("below", 0.0), b.get("nest", 3.0))
+
+
+def layout_name(c):
+    m, b, n = layout(c)
+    if (m, b, n) == (3.0, 0.0, 3.0):
+        return "default boxes"
+    return f"margin {m:g} R, {m + b:g} R below, nest {n:g}"
+
+
 def load(outd):
     cases = {}
     for p in sorted(Path(outd).glob("*/summary.json")):
@@ -58,8 +71,8 @@ def main(argv):
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
                   "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | "
-                  "C_p last probe | (U+U_P)^2/(U^2+V^2) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
@@ -68,7 +81,7 @@ def main(argv):
                          f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
                          f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
-                         f"{up_sharp(c):.2f} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} |")
+                         f"{up_sharp(c):.2f} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {layout_name(c)} |")
         lines.append("")
     (outd / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -76,22 +89,24 @@ def main(argv):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+    fig, ax = plt.subplots(figsize=(7, 6.5))
     cost = lambda c: c["wall"] * c.get("nprocs", 1)      # core-seconds: 1- and 2-rank runs on one axis
     if vert:
         ax.loglog([cost(c) for c in vert], [abs(c["U_P"] / REF_VERTICAL - 1) for c in vert], "o-",
                   label="vertical 4 deg: |U_P/117 - 1|")
         for c in vert:
             ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=7)
-    # a convergence series: 2D, dx0 = 100 mm, the same probe row
-    series = sorted({(c["alpha"], c["probes"][-1]) for c in dit if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
-    for alpha, smax in series:
+    # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
+    series = sorted({(c["alpha"], c["probes"][-1], layout(c)) for c in dit
+                     if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
+    for alpha, smax, lay in series:
         s = [c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
-             and c["probes"][-1] == smax]
+             and c["probes"][-1] == smax and layout(c) == lay]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
-            line, = ax.loglog([cost(c) for c in s], e, "s-",
-                      label=f"2D ditching {alpha:g} deg, probes to {smax:g} m: |U_P/{REF_DITCH[alpha]} - 1|")
+            line, = ax.loglog([cost(c) for c in s], e, "s-" if lay == (3.0, 0.0, 3.0) else "D-",
+                      label=f"2D ditching {alpha:g} deg, probes to {smax:g} m, {layout_name(s[0])}: "
+                            f"|U_P/{REF_DITCH[alpha]} - 1|")
             for c, ee in zip(s, e):
                 ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=7)
             es = [abs(up_sharp(c) / REF_DITCH[alpha] - 1) for c in s]
@@ -100,7 +115,7 @@ def main(argv):
                           label="  the same, sharp-root phase only")
     ax.set_xlabel("cost [core-seconds: run time x ranks] (2-core machine)")
     ax.set_ylabel("relative error of U_P")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12))   # below: the points stay visible
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(outd / "error_vs_runtime.png", dpi=110)
