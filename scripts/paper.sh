@@ -9,7 +9,8 @@
 #   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (80 ms)         ~ 2.5 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
 #   2D ditching 10 deg with boxes 8 R deep under the plate (--below 5): 4, 5 levels;
-#     6 levels with probes to 0.35 m; 4 deg, 5 levels, to P16                   ~ 10, 45, 70, 45 min
+#     6 levels with probes to 0.35 m; 4 deg, 5 levels, to P16   measured (1 rank, shared):
+#     12, 48, -, 58 min; 6 levels: 67 min to 14 ms on 2 ranks (shared), about 100 min in all
 # CASES="v4_3 dit10_6" make paper runs a subset. The ditching runs write restart files every
 # 1000 steps; RESUME=1 continues an interrupted case from its newest one (same options).
 set -uo pipefail
