@@ -28,15 +28,18 @@ def up_sharp(c):
     return c["U_P"]
 
 
+DEFAULT_LAYOUT = (3.0, 0.0, 3.0)         # run.py's --margin, --below, --nest (older runs record none)
+
+
 def layout(c):
     """the refinement boxes of a ditching run: (margin, below, nest) in kernel radii"""
     b = c.get("box", {})
-    return (b.get("margin", 3.0), b.get("below", 0.0), b.get("nest", 3.0))
+    return tuple(b.get(k, d) for k, d in zip(("margin", "below", "nest"), DEFAULT_LAYOUT))
 
 
 def layout_name(c):
     m, b, n = layout(c)
-    if (m, b, n) == (3.0, 0.0, 3.0):
+    if (m, b, n) == DEFAULT_LAYOUT:
         return "default boxes"
     return f"margin {m:g} R, {m + b:g} R below, nest {n:g}"
 
@@ -104,7 +107,7 @@ def main(argv):
              and c["probes"][-1] == smax and layout(c) == lay]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
-            line, = ax.loglog([cost(c) for c in s], e, "s-" if lay == (3.0, 0.0, 3.0) else "D-",
+            line, = ax.loglog([cost(c) for c in s], e, "s-" if lay == DEFAULT_LAYOUT else "D-",
                       label=f"2D ditching {alpha:g} deg, probes to {smax:g} m, {layout_name(s[0])}: "
                             f"|U_P/{REF_DITCH[alpha]} - 1|")
             for c, ee in zip(s, e):

@@ -103,7 +103,8 @@ def main(argv=None):
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest, box_margin=a.margin, box_below=a.below, restart_every=a.restart_every, resume=resume, shift_uref=a.uref, limiter=a.limiter,
+                    box_nest=a.nest, box_margin=a.margin, box_below=a.below, shift_uref=a.uref,
+                    limiter=a.limiter, restart_every=a.restart_every, resume=resume,
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "

@@ -24,7 +24,7 @@ def _probe_rows(path):
 
 def wall_at_step(out, step):
     """Run time (s) of the earlier run(s) at a restart step, from wall.dat (written with the
-    restart files); 0 with a warning-free fallback when it was not recorded."""
+    restart files); 0 when it was not recorded."""
     path = Path(out) / "wall.dat"
     if not path.is_file():
         return 0.0
