@@ -11,6 +11,11 @@
 #   2D ditching 10 deg with boxes 8 R deep under the plate (--below 5): 4, 5 levels;
 #     6 levels with probes to 0.35 m; 4 deg, 5 levels, to P16   measured (1 rank, shared):
 #     12, 48, -, 58 min; 6 levels: 67 min to 14 ms on 2 ranks (shared), about 100 min in all
+#   (every ditching case above separates the water from the plate at 1 bar of tension, run.py's
+#   default; 1 rank, shared: 10 deg 3, 4, 5 levels 4, 6, 24 min; deep 4, 5 levels 8, 32 min;
+#   4 deg deep 4 levels 7 min)
+#   2D ditching 10 deg without separation (--separation -1, the earlier runs): 3, 4, 5 levels
+#     and 4, 5 levels deep                                                   ~ 2, 6, 24, 12, 48 min
 # CASES="v4_3 dit10_6" make paper runs a subset. The ditching runs write restart files every
 # 1000 steps; RESUME=1 continues an interrupted case from its newest one (same options).
 set -uo pipefail
@@ -40,4 +45,7 @@ run dit10_2d_5_p16 examples/ditching/run.py --dx0 0.8 --levels 5 --nest 2.6 --sm
 for L in 4 5; do run dit10_${L}_deep examples/ditching/run.py --levels $L --below 5; done
 run dit10_6_deep examples/ditching/run.py --levels 6 --below 5 --smax 0.35
 run dit4_5_deep examples/ditching/run.py --alpha 4 --levels 5 --smax 0.8 --below 5
+run dit4_4_deep examples/ditching/run.py --alpha 4 --levels 4 --smax 0.8 --below 5
+for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
+for L in 4 5; do run dit10_${L}_deep_nosep examples/ditching/run.py --levels $L --below 5 --separation -1; done
 "$PY" scripts/paper_report.py "$OUTD"

@@ -37,11 +37,18 @@ def layout(c):
     return tuple(b.get(k, d) for k, d in zip(("margin", "below", "nest"), DEFAULT_LAYOUT))
 
 
+def separation(c):
+    """the tension (Pa) the plate holds before the water leaves it; < 0: any (runs before
+    run.py had --separation record none and held any)"""
+    return c.get("separation", -1.0)
+
+
 def layout_name(c):
     m, b, n = layout(c)
+    sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
     if (m, b, n) == DEFAULT_LAYOUT:
-        return "default boxes"
-    return f"margin {m:g} R, {m + b:g} R below, nest {n:g}"
+        return f"default boxes, {sep}"
+    return f"margin {m:g} R, {m + b:g} R below, nest {n:g}, {sep}"
 
 
 def load(outd):
@@ -74,7 +81,7 @@ def main(argv):
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
                   "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | "
-                  "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes |",
+                  "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes, separation |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
@@ -100,14 +107,14 @@ def main(argv):
         for c in vert:
             ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
-    series = sorted({(c["alpha"], c["probes"][-1], layout(c)) for c in dit
+    series = sorted({(c["alpha"], c["probes"][-1], layout(c), separation(c)) for c in dit
                      if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
-    for alpha, smax, lay in series:
+    for alpha, smax, lay, sep in series:
         s = [c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
-             and c["probes"][-1] == smax and layout(c) == lay]
+             and c["probes"][-1] == smax and layout(c) == lay and separation(c) == sep]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
-            line, = ax.loglog([cost(c) for c in s], e, "s-" if lay == DEFAULT_LAYOUT else "D-",
+            line, = ax.loglog([cost(c) for c in s], e, ("s-" if lay == DEFAULT_LAYOUT else "D-") if sep < 0 else ("o-" if lay == DEFAULT_LAYOUT else "^-"),
                       label=f"2D ditching {alpha:g} deg, probes to {smax:g} m, {layout_name(s[0])}: "
                             f"|U_P/{REF_DITCH[alpha]} - 1|")
             for c, ee in zip(s, e):

@@ -11,6 +11,8 @@ the plate (linear fit); the peak C_p = p/(rho (U^2+V^2)/2) at the last probe is 
 with (U+U_P)^2/(U^2+V^2) (physics.md 4.4). Probe names: P4, P8 and P16 are placed here at
 0.2, 0.4 and 0.8 m from the trailing edge (the seed's coordinates are not readable; our
 choice). Targets (seed): U_P = 23.9 m/s at 10 deg (potential flow 23.6), 41.7 m/s at 4 deg.
+The water separates from the plate where it would hold more than 1 bar of tension on it
+(`--separation`, pair rsph separation): behind the trailing edge, which leaves the water at 40 m/s.
 """
 import argparse
 import json
@@ -59,6 +61,9 @@ def main(argv=None):
                     help="the boxes reach this many more finest kernel radii below the plate")
     ap.add_argument("--c0", type=float, default=1480.0)
     ap.add_argument("--limiter", default="", help="pair rsph limiter (default minmod)")
+    ap.add_argument("--separation", type=float, default=1.0e5,
+                    help="the water leaves the plate where it would pull on it harder than this (Pa; "
+                         "default 1e5, the vapour limit at 1 atm); < 0: the plate holds any tension")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
     ap.add_argument("--width", type=float, default=20.0)
     ap.add_argument("--depth", type=float, default=6.0)
@@ -104,7 +109,7 @@ def main(argv=None):
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
                     box_nest=a.nest, box_margin=a.margin, box_below=a.below, shift_uref=a.uref,
-                    limiter=a.limiter, restart_every=a.restart_every, resume=resume,
+                    limiter=a.limiter, separation=a.separation, restart_every=a.restart_every, resume=resume,
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "
@@ -191,7 +196,7 @@ def main(argv=None):
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
-                   box=dict(margin=a.margin, below=a.below, nest=a.nest),
+                   box=dict(margin=a.margin, below=a.below, nest=a.nest), separation=a.separation,
                    peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
 

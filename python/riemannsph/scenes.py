@@ -78,6 +78,8 @@ class PlateScene:
     track_pmax: bool = False        # write the largest fluid pressure and the mass every step
     shift: bool = True
     limiter: str = ""               # pair rsph limiter ('' = its default, minmod)
+    separation: float = -1.0        # pair rsph separation: the tension (Pa) the plate holds on
+    #                                 the water before it lets go (< 0: no separation)
     shift_uref: float = 0.0         # reference speed of the shifting law (0: the vertical speed U)
     out: str = "out/plate"
     edge_x: float = 0.0
@@ -290,7 +292,7 @@ create_atoms 2 region walls
 group water type 1
 group plate type 3
 {"" if self.resume else self.initial_state_commands()}
-pair_style rsph{" limiter " + self.limiter if self.limiter else ""}
+pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separation {self.separation:.10g}" if self.separation >= 0 else ""}
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
 fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3

@@ -4,6 +4,8 @@
 
 #include "pair_rsph.h"
 
+#include <limits>
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -54,6 +56,7 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   fint = nullptr;
   fshift = nullptr;
   nmax = 0;
+  wall_tension = std::numeric_limits<double>::infinity();
   pres = csnd = icsq = lambda = nullptr;
   kinvR = kcoef = nullptr;
   acc = grad = gradc = normal = nullptr;
@@ -108,11 +111,12 @@ void PairRsph::allocate()
     for (int j = 0; j < n; j++) setflag[i][j] = 0, dx[i][j] = 0.0;
 }
 
-/* pair_style rsph [support R/dx] [limiter minmod|vanleer|none|first] */
+/* pair_style rsph [support R/dx] [limiter minmod|vanleer|none|first] [separation P] */
 void PairRsph::settings(int narg, char **arg)
 {
   support = (domain->dimension == 3) ? 3.0 : 4.0;
   limiter = Limiter::MINMOD;
+  wall_tension = std::numeric_limits<double>::infinity();
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "support") == 0) {
@@ -133,9 +137,18 @@ void PairRsph::settings(int narg, char **arg)
         error->all(FLERR, "pair_style rsph: unknown limiter '{}' (use minmod, vanleer, none or first)",
                    l);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "separation") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph separation", error);
+      wall_tension = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (wall_tension < 0.0)
+        error->all(FLERR,
+                   "pair_style rsph: separation (the tension a wall holds, pressure units) must "
+                   "be >= 0, got {}", wall_tension);
+      iarg += 2;
     } else
       error->all(FLERR,
-                 "pair_style rsph: unknown keyword '{}' (known: support, limiter)", arg[iarg]);
+                 "pair_style rsph: unknown keyword '{}' (known: support, limiter, separation)",
+                 arg[iarg]);
   }
 }
 
@@ -546,6 +559,9 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
         const double rR = rk + rk * hyd / (ck * ck);
         const double uR = 2.0 * uw - uk;
         const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
+        // separation: a wall pushes but holds at most wall_tension; below it the
+        // pair is a free surface (no force, no volume flux), as a cavity opening
+        if (st.p < -wall_tension) continue;
         // d(mv)_k/dt = -2 V_k V_w p* grad_k W; the wall takes the reaction
         const double fp = 2.0 * ViVj * st.p * sgn;
         if (wi) {    // i is the wall, j = k the fluid
@@ -793,6 +809,7 @@ void PairRsph::write_restart_settings(FILE *fp)
   int l = static_cast<int>(limiter);
   fwrite(&support, sizeof(double), 1, fp);
   fwrite(&l, sizeof(int), 1, fp);
+  fwrite(&wall_tension, sizeof(double), 1, fp);
 }
 
 void PairRsph::read_restart_settings(FILE *fp)
@@ -801,8 +818,10 @@ void PairRsph::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &support, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &l, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &wall_tension, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&support, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&wall_tension, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&l, 1, MPI_INT, 0, world);
   limiter = static_cast<Limiter>(l);
 }

@@ -45,6 +45,7 @@ class PairRsph : public Pair {
   void *extract(const char *, int &) override;
 
   double support;    // R / dx
+  double wall_tension;    // largest tension a wall holds on the fluid (inf: no separation)
   double **dx;       // particle spacing per type pair; R = support * dx
   double **cut;      // kernel support radius R per type pair
 

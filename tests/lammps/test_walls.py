@@ -1,10 +1,23 @@
 """Walls: a piston (wall particles moving at U into still water) raises the
-pressure behind the acoustic front to the water-hammer value rho0 c0 U."""
+pressure behind the acoustic front to the water-hammer value rho0 c0 U; pulled
+back, it pulls the water after it unless pair rsph separation lets go."""
 import numpy as np
+import pytest
+
+from conftest import open_lammps
 
 
-def test_piston_water_hammer(lmp):
-    dx, U, c0 = 0.01, 0.2, 20.0
+def piston_tube(lmp, U, dx=0.01, c0=20.0, pair="", restart=None):
+    """A 1 m tube of still water between two walls; the left wall (the piston) moves at U.
+    Runs until the acoustic front is half way down the tube; returns x, type, p, v, time.
+    restart: a file to write the set-up to and read it back from (pair settings included)."""
+    fixes = f"""
+timestep {0.3*4*dx/c0}
+fix int all rsph/integrate eos 1 1000 {c0} 7 0 wall 2 dt fixed   # fix move forbids dt changes
+fix mv piston move linear {U} 0 0 units box
+compute st water rsph/atom
+run 0
+"""
     lmp.commands_string(f"""
 units si
 dimension 2
@@ -24,16 +37,18 @@ group water type 1
 group piston region left
 set group all sph/rho 1000
 set group all volume {dx*dx}
-pair_style rsph
+pair_style rsph {pair}
 pair_coeff * * {dx}
 neighbor {0.3*dx} bin
 neigh_modify exclude type 2 2
-timestep {0.3*4*dx/c0}
-fix int all rsph/integrate eos 1 1000 {c0} 7 0 wall 2 dt fixed   # fix move forbids dt changes
-fix mv piston move linear {U} 0 0 units box
-compute st water rsph/atom
-run 0
 """)
+    lmp.commands_string(fixes)
+    if restart:                        # a fresh instance (clear would drop the plugin's styles)
+        lmp.command(f"write_restart {restart}")
+        lmp.close()                    # (one instance with the plugin at a time)
+        lmp = open_lammps()
+        lmp.commands_string(f"read_restart {restart}\nneighbor {0.3*dx} bin\n"
+                            f"neigh_modify exclude type 2 2\n{fixes}")
     t_end = 0.5 * 1.0 / c0             # the front is half way down the tube
     dt = lmp.extract_global("dt")
     lmp.command(f"run {int(t_end / dt)}")
@@ -43,6 +58,14 @@ run 0
     p = lmp.numpy.extract_compute("st", 1, 2)[:n, 0]
     v = np.array(lmp.numpy.extract_atom("v")[:n, 0])
     time = lmp.extract_global("atime")
+    if restart:
+        lmp.close()
+    return x, t, p, v, time
+
+
+def test_piston_water_hammer(lmp):
+    U, c0 = 0.2, 20.0
+    x, t, p, v, time = piston_tube(lmp, U, c0=c0)
     water = t == 1
     xp = U * time                      # piston face
     front = c0 * time
@@ -63,6 +86,34 @@ run 0
     assert abs(v[behind].mean() / U - 1) < 0.03
     assert np.abs(p[ahead]).max() < 0.05 * p_hammer     # still water ahead of the front
     assert x[water].min() > xp                         # nothing through the moving wall
+
+
+@pytest.mark.parametrize("pair, holds, restart", [("", True, False), ("separation 1.0e4", True, False),
+                                                  ("separation 0", False, False),
+                                                  ("separation 1000", False, False),
+                                                  ("separation 1000", False, True),
+                                                  ("separation 1.0e4", True, True)])
+def test_retreating_piston_pulls_or_separates(lmp, tmp_path, pair, holds, restart):
+    """The piston retreats at U: the wall Riemann problem puts a tension of rho0 c0 U = 4000 Pa
+    on the water (the star pressure is -rho0 c0 U whatever the water does), and the water
+    follows the piston. With separation P >= 4000 Pa the wall still holds; below it the wall
+    lets go at once: the water stays exactly at rest (no gravity) and a gap opens. The setting
+    goes through a restart file."""
+    U, c0 = 0.2, 20.0
+    x, t, p, v, time = piston_tube(lmp, -U, c0=c0, pair=pair,
+                                   restart=tmp_path / "tube.restart" if restart else None)
+    water = t == 1
+    xp = -U * time                     # piston face
+    near = water & (x < 0.3)           # behind the tension front at c0 t = 0.5 m
+    tension = 1000 * c0 * U
+    if holds:
+        assert abs(-p[near].mean() / tension - 1) < 0.03, p[near].mean()
+        assert abs(-v[near].mean() / U - 1) < 0.05, v[near].mean()
+        assert x[water].min() - 0.005 < 0.8 * xp         # the water followed the piston (from 0.005)
+    else:
+        assert np.abs(v[water]).max() < 1e-9 * U
+        assert np.abs(p[water]).max() < 1e-9 * tension
+        assert x[water].min() == pytest.approx(0.005, abs=1e-12)   # it stayed where it was
 
 
 def test_accelerating_tank_carries_its_acceleration(lmp):
