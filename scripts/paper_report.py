@@ -43,7 +43,8 @@ def separation(c):
     return c.get("separation", -1.0)
 
 
-def layout_name(c):
+def setup_name(c):
+    """the boxes and the separation of a run, in words (the report's last column)"""
     m, b, n = layout(c)
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
     if (m, b, n) == DEFAULT_LAYOUT:
@@ -91,7 +92,7 @@ def main(argv):
                          f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
                          f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
-                         f"{up_sharp(c):.2f} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {layout_name(c)} |")
+                         f"{up_sharp(c):.2f} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {setup_name(c)} |")
         lines.append("")
     (outd / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -114,8 +115,10 @@ def main(argv):
              and c["probes"][-1] == smax and layout(c) == lay and separation(c) == sep]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
-            line, = ax.loglog([cost(c) for c in s], e, ("s-" if lay == DEFAULT_LAYOUT else "D-") if sep < 0 else ("o-" if lay == DEFAULT_LAYOUT else "^-"),
-                      label=f"2D ditching {alpha:g} deg, probes to {smax:g} m, {layout_name(s[0])}: "
+            deep = lay != DEFAULT_LAYOUT
+            marker = ("D-" if deep else "s-") if sep < 0 else ("^-" if deep else "o-")
+            line, = ax.loglog([cost(c) for c in s], e, marker,
+                      label=f"2D ditching {alpha:g} deg, probes to {smax:g} m, {setup_name(s[0])}: "
                             f"|U_P/{REF_DITCH[alpha]} - 1|")
             for c, ee in zip(s, e):
                 ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=7)
