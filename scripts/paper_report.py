@@ -43,10 +43,17 @@ def separation(c):
     return c.get("separation", -1.0)
 
 
+def walldiv(c):
+    """pair rsph walldiv of a run: 'mirror' (the default since 2026-12-14) or 'body' (the runs
+    before it record none)"""
+    return c.get("walldiv", "body")
+
+
 def setup_name(c):
-    """the boxes and the separation of a run, in words (the report's last column)"""
+    """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
     m, b, n = layout(c)
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
+    sep += f", walldiv {walldiv(c)}"
     if (m, b, n) == DEFAULT_LAYOUT:
         return f"default boxes, {sep}"
     return f"margin {m:g} R, {m + b:g} R below, nest {n:g}, {sep}"
@@ -67,14 +74,14 @@ def main(argv):
     if vert:
         lines += ["## Vertical 4 deg plate, U = 6 m/s, c0 = 600 m/s, tank 4 m x 2 m, dx0 = 20 mm", "",
                   "| dx_min (mm) | L/dx | particles | uniform equiv. | gain | ranks | run time (s) | U_P (m/s) | "
-                  "error vs 117 | P12 raw (bar) | P12 100 kHz (bar) | C_P |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "error vs 117 | P12 raw (bar) | P12 100 kHz (bar) | C_P | walldiv |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in vert:
             uni = c["width"] * c["depth"] / c["dx"] ** 2
             lines.append(f"| {c['dx']*1e3:.4g} | {0.64/c['dx']:.0f} | {c['natoms']} | {uni:.3g} | "
                          f"{uni / c['natoms']:.1f} | {c['nprocs']} | {c['wall']:.0f} | {c['U_P']:.1f} +- "
                          f"{c['U_P_sd']:.1f} | {abs(c['U_P'] / REF_VERTICAL - 1) * 100:.1f}% | "
-                         f"{c['P12_max']/1e5:.1f} | {c['P12_filtered']/1e5:.1f} | {c['C_P']:.2f} |")
+                         f"{c['P12_max']/1e5:.1f} | {c['P12_filtered']/1e5:.1f} | {c['C_P']:.2f} | {walldiv(c)} |")
         lines.append("")
     dit = sorted((c for n, c in cases.items() if n.startswith("dit")), key=lambda c: (c.get("dim", 2),
                                                                                       c["alpha"], c["levels"]))
@@ -82,7 +89,7 @@ def main(argv):
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
                   "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | "
-                  "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes, separation |",
+                  "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes, separation, walldiv |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
@@ -102,17 +109,18 @@ def main(argv):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 6.5))
     cost = lambda c: c["wall"] * c.get("nprocs", 1)      # core-seconds: 1- and 2-rank runs on one axis
-    if vert:
-        ax.loglog([cost(c) for c in vert], [abs(c["U_P"] / REF_VERTICAL - 1) for c in vert], "o-",
-                  label="vertical 4 deg: |U_P/117 - 1|")
-        for c in vert:
+    for wd in sorted({walldiv(c) for c in vert}):
+        s = [c for c in vert if walldiv(c) == wd]
+        ax.loglog([cost(c) for c in s], [abs(c["U_P"] / REF_VERTICAL - 1) for c in s], "o-",
+                  label=f"vertical 4 deg, walldiv {wd}: |U_P/117 - 1|")
+        for c in s:
             ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
-    series = sorted({(c["alpha"], c["probes"][-1], layout(c), separation(c)) for c in dit
+    series = sorted({(c["alpha"], c["probes"][-1], layout(c), separation(c), walldiv(c)) for c in dit
                      if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
-    for alpha, smax, lay, sep in series:
+    for alpha, smax, lay, sep, wd in series:
         s = [c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
-             and c["probes"][-1] == smax and layout(c) == lay and separation(c) == sep]
+             and c["probes"][-1] == smax and layout(c) == lay and separation(c) == sep and walldiv(c) == wd]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
             deep = lay != DEFAULT_LAYOUT

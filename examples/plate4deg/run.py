@@ -40,6 +40,9 @@ def main(argv=None):
     ap.add_argument("--sensor", type=float, default=0.0, help="sensor diameter (m)")
     ap.add_argument("--levels", type=int, default=0,
                     help="refinement levels around the plate (fix rsph/apr); --dx is then the finest")
+    ap.add_argument("--walldiv", default="mirror", choices=("mirror", "body"),
+                    help="pair rsph walldiv: the plate in div v0 as the water's mirror image (default) "
+                         "or with its own velocity (body: the runs before 2026-12-14)")
     ap.add_argument("--out", default=str(ROOT / "out" / "plate4deg"))
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
@@ -48,7 +51,8 @@ def main(argv=None):
     comm = mpi_world()
     root = comm is None or comm.rank == 0
     sc = PlateScene(dx=a.dx, width=a.width, depth=a.depth, c0=a.c0, probes=pos, out=str(out),
-                    left_wall=a.symmetric, sensor=a.sensor, filter_rate=1e5, snapshots=6, levels=a.levels)
+                    left_wall=a.symmetric, sensor=a.sensor, filter_rate=1e5, snapshots=6, levels=a.levels,
+                    walldiv=a.walldiv)
     if root:
         print(f"      running the 4 deg plate{' (symmetric)' if a.symmetric else ''}, dx = {a.dx} m"
               f"{f' ({a.levels} levels of refinement)' if a.levels else ''} "
@@ -90,7 +94,7 @@ def main(argv=None):
           f"(centred {p12_centred/1e5:.1f}), sensor {a.sensor*1e3:g} mm {p12_sensor/1e5:.1f} bar", flush=True)
     summary = dict(dx=a.dx, symmetric=a.symmetric, width=a.width, depth=a.depth, c0=a.c0, U_P=up, U_P_sd=sd,
                    P12_max=p12, P12_filtered=p12_filtered, P12_centred=p12_centred, P12_sensor=p12_sensor,
-                   sensor=a.sensor, C_P=cp, wall=wall, nprocs=1 if comm is None else comm.size, **r)
+                   sensor=a.sensor, C_P=cp, walldiv=a.walldiv, wall=wall, nprocs=1 if comm is None else comm.size, **r)
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
 
     import matplotlib

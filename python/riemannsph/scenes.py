@@ -80,6 +80,8 @@ class PlateScene:
     limiter: str = ""               # pair rsph limiter ('' = its default, minmod)
     separation: float = -1.0        # pair rsph separation: the tension (Pa) the plate holds on
     #                                 the water before it lets go (< 0: no separation)
+    walldiv: str = ""               # pair rsph walldiv ('' = its default, mirror; 'body': the form
+    #                                 before 2026-12-14)
     shift_uref: float = 0.0         # reference speed of the shifting law (0: the vertical speed U)
     out: str = "out/plate"
     edge_x: float = 0.0
@@ -292,7 +294,7 @@ create_atoms 2 region walls
 group water type 1
 group plate type 3
 {"" if self.resume else self.initial_state_commands()}
-pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separation {self.separation:.10g}" if self.separation >= 0 else ""}
+pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separation {self.separation:.10g}" if self.separation >= 0 else ""}{" walldiv " + self.walldiv if self.walldiv else ""}
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
 fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3

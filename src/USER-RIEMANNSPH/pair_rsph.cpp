@@ -57,6 +57,7 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   fshift = nullptr;
   nmax = 0;
   wall_tension = std::numeric_limits<double>::infinity();
+  walldiv_mirror = 1;
   pres = csnd = icsq = lambda = nullptr;
   kinvR = kcoef = nullptr;
   acc = grad = gradc = normal = nullptr;
@@ -111,12 +112,14 @@ void PairRsph::allocate()
     for (int j = 0; j < n; j++) setflag[i][j] = 0, dx[i][j] = 0.0;
 }
 
-/* pair_style rsph [support R/dx] [limiter minmod|vanleer|none|first] [separation P] */
+/* pair_style rsph [support R/dx] [limiter minmod|vanleer|none|first] [separation P]
+                   [walldiv mirror|body] */
 void PairRsph::settings(int narg, char **arg)
 {
   support = (domain->dimension == 3) ? 3.0 : 4.0;
   limiter = Limiter::MINMOD;
   wall_tension = std::numeric_limits<double>::infinity();
+  walldiv_mirror = 1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "support") == 0) {
@@ -145,10 +148,18 @@ void PairRsph::settings(int narg, char **arg)
                    "pair_style rsph: separation (the tension a wall holds, pressure units) must "
                    "be >= 0, got {}", wall_tension);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "walldiv") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph walldiv", error);
+      const std::string w = arg[iarg + 1];
+      if (w == "mirror") walldiv_mirror = 1;
+      else if (w == "body") walldiv_mirror = 0;
+      else
+        error->all(FLERR, "pair_style rsph: unknown walldiv '{}' (use mirror or body)", w);
+      iarg += 2;
     } else
       error->all(FLERR,
-                 "pair_style rsph: unknown keyword '{}' (known: support, limiter, separation)",
-                 arg[iarg]);
+                 "pair_style rsph: unknown keyword '{}' (known: support, limiter, separation, "
+                 "walldiv)", arg[iarg]);
   }
 }
 
@@ -546,13 +557,21 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
         const double sgn = wi ? -1.0 : 1.0;    // d and g as seen from k
         const double *nk = grad[k] + GW;
         const double *aw = &wall_accel[3 * type[w]];
-        double uk = 0.0, uw = 0.0, hyd = 0.0, div = 0.0;
+        double uk = 0.0, uw = 0.0, hyd = 0.0, uk0 = 0.0, uw0 = 0.0, ng = 0.0, div = 0.0;
         for (int a = 0; a < DIM; a++) {
           uk += v[k][a] * nk[a];
           uw += v[w][a] * nk[a];
           hyd += (grav[a] - aw[a]) * sgn * d[a];       // (g - a_w) . (x_w - x_k)
+          uk0 += v0[k][a] * nk[a];
+          uw0 += v0[w][a] * nk[a];
+          ng += nk[a] * sgn * g[a];                    // n_k . grad_k W
           div += (v0[w][a] - v0[k][a]) * sgn * g[a];   // (v0_w - v0_k) . grad_k W
         }
+        // the wall's part of div v0_k: as the mirror image of k (the same mirror as the
+        // Riemann problem), v0_ghost - v0_k = 2 (u0_w - u0_k) n_k, or (walldiv body) the
+        // wall particle's own velocity, whose tangential part makes a sliding wall's edges
+        // sources and sinks of volume
+        if (walldiv_mirror) div = 2.0 * (uw0 - uk0) * ng;
         const double rk = rho[k], ck = csnd[k];
         // hydrostatic continuation of the pressure into the wall
         const double pR = pres[k] + rk * hyd;
@@ -810,6 +829,7 @@ void PairRsph::write_restart_settings(FILE *fp)
   fwrite(&support, sizeof(double), 1, fp);
   fwrite(&l, sizeof(int), 1, fp);
   fwrite(&wall_tension, sizeof(double), 1, fp);
+  fwrite(&walldiv_mirror, sizeof(int), 1, fp);
 }
 
 void PairRsph::read_restart_settings(FILE *fp)
@@ -819,7 +839,9 @@ void PairRsph::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &support, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &l, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &wall_tension, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &walldiv_mirror, sizeof(int), 1, fp, nullptr, error);
   }
+  MPI_Bcast(&walldiv_mirror, 1, MPI_INT, 0, world);
   MPI_Bcast(&support, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&wall_tension, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&l, 1, MPI_INT, 0, world);

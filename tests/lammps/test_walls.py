@@ -9,7 +9,8 @@ from conftest import open_lammps
 
 def piston_tube(lmp, U, dx=0.01, c0=20.0, pair="", restart=None):
     """A 1 m tube of still water between two walls; the left wall (the piston) moves at U.
-    Runs until the acoustic front is half way down the tube; returns x, type, p, v, time.
+    Runs until the acoustic front is half way down the tube; returns x, type, p, v, time and
+    the water's total volume.
     restart: a file to write the set-up to and read it back from (pair settings included)."""
     fixes = f"""
 timestep {0.3*4*dx/c0}
@@ -58,14 +59,15 @@ neigh_modify exclude type 2 2
     p = lmp.numpy.extract_compute("st", 1, 2)[:n, 0]
     v = np.array(lmp.numpy.extract_atom("v")[:n, 0])
     time = lmp.extract_global("atime")
+    volume = np.array(lmp.numpy.extract_atom("vfrac")[:n])[t == 1].sum()
     if restart:
         lmp.close()
-    return x, t, p, v, time
+    return x, t, p, v, time, volume
 
 
 def test_piston_water_hammer(lmp):
     U, c0 = 0.2, 20.0
-    x, t, p, v, time = piston_tube(lmp, U, c0=c0)
+    x, t, p, v, time, _ = piston_tube(lmp, U, c0=c0)
     water = t == 1
     xp = U * time                      # piston face
     front = c0 * time
@@ -100,7 +102,7 @@ def test_retreating_piston_pulls_or_separates(lmp, tmp_path, pair, holds, restar
     lets go at once: the water stays exactly at rest (no gravity) and a gap opens. The setting
     goes through a restart file."""
     U, c0 = 0.2, 20.0
-    x, t, p, v, time = piston_tube(lmp, -U, c0=c0, pair=pair,
+    x, t, p, v, time, _ = piston_tube(lmp, -U, c0=c0, pair=pair,
                                    restart=tmp_path / "tube.restart" if restart else None)
     water = t == 1
     xp = -U * time                     # piston face
@@ -178,3 +180,23 @@ run 0
     assert abs(pf - 1) < 0.01, pf                       # floor pressure rho (g + a) H
     assert abs(sl - 1) < 0.02, sl                       # hydrostatic gradient of g + a (1.011)
     assert abs(de) < 0.02, de                           # bottom row against the bulk fit (-0.0095)
+
+
+@pytest.mark.parametrize("U", [0.2, -0.2])
+@pytest.mark.parametrize("pair, restart, tol", [("", False, 0.003), ("walldiv mirror", True, 0.003),
+                                                ("walldiv body", False, None),
+                                                ("walldiv body", True, None)])
+def test_piston_sweeps_the_water_volume(lmp, tmp_path, U, pair, restart, tol):
+    """The water's volume (the sum of the particle volumes, integrated from div v0) changes by the
+    volume the piston sweeps, -U t H. With the wall in div v0 as the mirror image of the fluid
+    particle (the default), it does to 0.06-0.12%; with the wall particle's own velocity
+    (walldiv body) a wall compresses or pulls the first rows at half the rate and 2% of the swept
+    volume goes missing. The setting goes through a restart file."""
+    x, t, p, v, time, volume = piston_tube(lmp, U, pair=pair,
+                                           restart=tmp_path / "tube.restart" if restart else None)
+    swept = U * time * 0.1             # tube height H = 0.1 m
+    err = (volume - (1.0 * 0.1 - swept)) / swept
+    if tol is None:
+        assert 0.01 < err < 0.04, err  # the earlier form: the body setting survives the restart
+    else:
+        assert abs(err) < tol, err
