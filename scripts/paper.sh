@@ -16,6 +16,9 @@
 #   4 deg deep 4 levels 7 min)
 #   2D ditching 10 deg without separation (--separation -1, the earlier runs): 3, 4, 5 levels
 #     and 4, 5 levels deep                                                   ~ 2, 6, 24, 12, 48 min
+#   (every case uses pair rsph walldiv mirror, the default since 2026-12-14: 10 deg deep 4, 5 levels
+#   8, 31 min, 4 deg deep 5 levels 27 min, 1 rank shared; the walldiv body comparison cases
+#   dit10_{4,5}_deep_body, dit4_5_deep_body are the runs before it)
 # CASES="v4_3 dit10_6" make paper runs a subset. The ditching runs write restart files every
 # 1000 steps; RESUME=1 continues an interrupted case from its newest one (same options).
 set -uo pipefail
@@ -48,4 +51,6 @@ run dit4_5_deep examples/ditching/run.py --alpha 4 --levels 5 --smax 0.8 --below
 run dit4_4_deep examples/ditching/run.py --alpha 4 --levels 4 --smax 0.8 --below 5
 for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_nosep examples/ditching/run.py --levels $L --below 5 --separation -1; done
+for L in 4 5; do run dit10_${L}_deep_body examples/ditching/run.py --levels $L --below 5 --walldiv body; done
+run dit4_5_deep_body examples/ditching/run.py --alpha 4 --levels 5 --smax 0.8 --below 5 --walldiv body
 "$PY" scripts/paper_report.py "$OUTD"

@@ -107,7 +107,10 @@ def main(argv):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 6.5))
+    # the plot on top, the legend (one line per series) below it; 20 colours for as many series
+    fig = plt.figure(figsize=(8.5, 9.5))
+    ax = fig.add_axes([0.11, 0.5, 0.85, 0.46])
+    ax.set_prop_cycle(color=plt.get_cmap("tab20").colors)
     cost = lambda c: c["wall"] * c.get("nprocs", 1)      # core-seconds: 1- and 2-rank runs on one axis
     for wd in sorted({walldiv(c) for c in vert}):
         s = [c for c in vert if walldiv(c) == wd]
@@ -136,9 +139,8 @@ def main(argv):
                           label="  the same, sharp-root phase only")
     ax.set_xlabel("cost [core-seconds: run time x ranks] (2-core machine)")
     ax.set_ylabel("relative error of U_P")
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12))   # below: the points stay visible
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1))   # below: the points stay visible
     ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
     fig.savefig(outd / "error_vs_runtime.png", dpi=110)
     print(f"plot: {outd / 'error_vs_runtime.png'}")
     return 0
