@@ -67,6 +67,7 @@ def main(argv=None):
     ap.add_argument("--walldiv", default="mirror", choices=("mirror", "body"),
                     help="pair rsph walldiv: the plate in div v0 as the water's mirror image (default) "
                          "or with its own velocity (body: the runs before 2026-12-14)")
+    ap.add_argument("--cfl", type=float, default=0.375, help="fix rsph/integrate cfl (time step / (R/c))")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
     ap.add_argument("--width", type=float, default=20.0)
     ap.add_argument("--depth", type=float, default=6.0)
@@ -112,7 +113,7 @@ def main(argv=None):
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
                     box_nest=a.nest, box_margin=a.margin, box_below=a.below, shift_uref=a.uref,
-                    limiter=a.limiter, separation=a.separation, walldiv=a.walldiv,
+                    limiter=a.limiter, separation=a.separation, walldiv=a.walldiv, cfl=a.cfl,
                     restart_every=a.restart_every, resume=resume,
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
@@ -201,7 +202,7 @@ def main(argv=None):
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
                    box=dict(margin=a.margin, below=a.below, nest=a.nest), separation=a.separation,
-                   walldiv=a.walldiv, peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
+                   walldiv=a.walldiv, cfl=a.cfl, peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
 
     import matplotlib

@@ -80,6 +80,7 @@ class PlateScene:
     limiter: str = ""               # pair rsph limiter ('' = its default, minmod)
     separation: float = -1.0        # pair rsph separation: the tension (Pa) the plate holds on
     #                                 the water before it lets go (< 0: no separation)
+    cfl: float = 0.375              # fix rsph/integrate cfl (its default)
     walldiv: str = ""               # pair rsph walldiv ('' = its default, mirror; 'body': the form
     #                                 before 2026-12-14)
     shift_uref: float = 0.0         # reference speed of the shifting law (0: the vertical speed U)
@@ -297,7 +298,7 @@ group plate type 3
 pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separation {self.separation:.10g}" if self.separation >= 0 else ""}{" walldiv " + self.walldiv if self.walldiv else ""}
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
-fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3
+fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3{f" cfl {self.cfl:.10g}" if self.cfl != 0.375 else ""}
 {"fix shift water rsph/shift uref " + str(self.shift_uref or self.U) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}
@@ -318,7 +319,7 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
             lmp.command(f'fix wall all print {n} "$(step) $(cpu+{wall_before:.6f}:%.3f)" '
                         f"append {out / 'wall.dat'} screen no")
         if self.snapshots > 0:
-            dt = 0.375 * self.layers * self.dx / self.c0     # the CFL step before the run sets it
+            dt = self.cfl * self.layers * self.dx / self.c0     # the CFL step before the run sets it
             every = max(1, int(self.end_time() / dt / self.snapshots))
             cols = "id type x y z c_st[1]" + (" i_rsph_apr" if self.levels else "")
             lmp.command(f"dump snap all custom {every} {out / 'snap.dump'} {cols}")
