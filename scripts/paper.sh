@@ -6,7 +6,7 @@
 #   2D ditching 4 deg, 4, 5 levels, probes to P16 (0.8 m)                       ~ 7, 24 min (1 rank)
 #   2D ditching 4 deg, 6 levels (1.5625 mm), probes to 0.5 m                   ~ 35 min
 #   2D ditching 4 deg, 8 levels (0.390625 mm)                                   several hours (not run here)
-#   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (80 ms)         ~ 2.5 h (2 ranks)
+#   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (70 ms)         ~ 1.6 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
 #   2D ditching 10 deg with boxes 8 R deep under the plate (--below 5): 4, 5 levels;
 #     6 levels with probes to 0.35 m; 4 deg, 5 levels, to P16   measured (1 rank, shared):
@@ -43,7 +43,7 @@ for L in 3 4 5 6; do run dit10_$L examples/ditching/run.py --levels $L; done
 for L in 4 5; do run dit4_$L examples/ditching/run.py --alpha 4 --levels $L --smax 0.8; done
 run dit4_6 examples/ditching/run.py --alpha 4 --levels 6
 run dit4_8 examples/ditching/run.py --alpha 4 --levels 8
-run dit10_3d_5 examples/ditching/run.py --dim 3 --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8 --tend 0.08
+run dit10_3d_5 examples/ditching/run.py --dim 3 --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8 --tend 0.07
 run dit10_2d_5_p16 examples/ditching/run.py --dx0 0.8 --levels 5 --nest 2.6 --smax 0.8   # 2D at the 3D dx_min
 for L in 4 5; do run dit10_${L}_deep examples/ditching/run.py --levels $L --below 5; done
 run dit10_6_deep examples/ditching/run.py --levels 6 --below 5 --smax 0.35
