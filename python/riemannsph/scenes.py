@@ -298,7 +298,7 @@ group plate type 3
 pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separation {self.separation:.10g}" if self.separation >= 0 else ""}{" walldiv " + self.walldiv if self.walldiv else ""}
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
-fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3{f" cfl {self.cfl:.10g}" if self.cfl != 0.375 else ""}
+fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3 cfl {self.cfl:.10g}
 {"fix shift water rsph/shift uref " + str(self.shift_uref or self.U) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}

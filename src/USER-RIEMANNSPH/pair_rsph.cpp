@@ -568,9 +568,8 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
           div += (v0[w][a] - v0[k][a]) * sgn * g[a];   // (v0_w - v0_k) . grad_k W
         }
         // the wall's part of div v0_k: as the mirror image of k (the same mirror as the
-        // Riemann problem), v0_ghost - v0_k = 2 (u0_w - u0_k) n_k, or (walldiv body) the
-        // wall particle's own velocity, whose tangential part makes a sliding wall's edges
-        // sources and sinks of volume
+        // Riemann problem), v0_ghost - v0_k = 2 (u0_w - u0_k) n_k; walldiv body keeps the
+        // wall particle's own velocity, which compresses k at half that rate
         if (walldiv_mirror) div = 2.0 * (uw0 - uk0) * ng;
         const double rk = rho[k], ck = csnd[k];
         // hydrostatic continuation of the pressure into the wall
