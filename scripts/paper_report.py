@@ -11,6 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from riemannsph.probes import propagation_speed  # noqa: E402
+
 REF_VERTICAL = 117.0                     # seed Table 1, SPH, Ma = 0.01
 REF_DITCH = {10.0: 23.9, 4.0: 41.7}      # seed section 4.4, 2D SPH
 
@@ -19,13 +22,29 @@ def dx0(c):
     return c["dx_min"] * 2 ** c["levels"]
 
 
+# the early window every 10 deg run's sharp root covers: at 6 levels the root changes regime at
+# 0.25 m, so over 0.1-0.2 m all resolutions compare on the same probes
+EARLY = (0.1, 0.2)
+
+
+def up_window(c, lo, hi):
+    """U_P fitted to the peak times of the probes at lo <= s <= hi (nan with fewer than 3)"""
+    s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
+    m = (s >= lo - 1e-9) & (s <= hi + 1e-9) & np.isfinite(t)
+    return propagation_speed(s[m], t[m])[0] if m.sum() >= 3 else np.nan
+
+
 def up_sharp(c):
     """U_P of the sharp-root phase (examples/ditching/run.py): the whole fit where the wetted
-    front never ran ahead of the peak"""
+    front never ran ahead of the peak. Where fewer than 3 probes from 0.15 m lie in that phase
+    (run.py then records nan), the fit reaches back to 0.1 m (EARLY)."""
     r = c.get("regimes", {})
-    if r.get("ahead", {}).get("s") and np.isfinite(r["sharp"]["U_P"][0]):
+    if not r.get("ahead", {}).get("s"):
+        return c["U_P"]
+    if np.isfinite(r["sharp"]["U_P"][0]):
         return r["sharp"]["U_P"][0]
-    return c["U_P"]
+    sharp = r["sharp"]["s"]
+    return up_window(c, EARLY[0], max(sharp)) if sharp else np.nan
 
 
 DEFAULT_LAYOUT = (3.0, 0.0, 3.0)         # run.py's --margin, --below, --nest (older runs record none)
@@ -88,18 +107,21 @@ def main(argv):
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
-                  "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | "
+                  "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | U_P 0.1-0.2 m | "
                   "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes, separation, walldiv |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
             ref = REF_DITCH.get(c["alpha"], np.nan)
+            # at 4 deg, and at 10 deg where 0.1 m is under 16 dx_min (12.5 mm and coarser), the probes at
+            # 0.1-0.2 m still see the first contact's transient (apparent speeds of 27-85 m/s)
+            early = f"{up_window(c, *EARLY):.2f}" if c["alpha"] == 10.0 and EARLY[0] >= 16 * c["dx_min"] - 1e-12 else "-"
             lines.append(f"| {d}D | {c['alpha']:g} | {dx0(c)*1e3:.0f} | {c['levels']} | {c['dx_min']*1e3:.4g} | "
                          f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
                          f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
-                         f"{up_sharp(c):.2f} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {setup_name(c)} |")
+                         f"{up_sharp(c):.2f} | {early} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {setup_name(c)} |")
         lines.append("")
     (outd / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))

@@ -1,0 +1,56 @@
+"""scripts/paper_report.py: the U_P fits it makes from a run's recorded peak times."""
+import importlib.util
+import json
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+spec = importlib.util.spec_from_file_location("paper_report", ROOT / "scripts" / "paper_report.py")
+paper_report = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(paper_report)
+
+
+def ditching_case(levels=6, u_sharp=22.0, u_late=12.0, s_change=0.25):
+    """a 10 deg summary.json as examples/ditching/run.py writes it: the root runs at u_sharp, then
+    (from s_change) the peak arrives at u_late; only two probes from 0.15 m are in the sharp phase"""
+    s = np.round(np.arange(0.05, 0.301, 0.05), 2)
+    t = np.where(s < s_change, s / u_sharp, s_change / u_sharp + (s - s_change) / u_late) + 1e-3
+    sharp = [x for x in s if 0.15 <= x < s_change]
+    return dict(dim=2, alpha=10.0, levels=levels, dx_min=0.1 / 2 ** levels, probes=s.tolist(),
+                peak_times=t.tolist(), U_P=15.0, U_P_sd=1.0, cp_last=2.0, cp_pred=2.1, natoms=1000,
+                nprocs=1, steps=100, wall=10.0,
+                regimes=dict(sharp=dict(s=sharp, U_P=[float("nan")] * 2),
+                             ahead=dict(s=[x for x in s if x >= s_change], U_P=[u_late, 0.0])))
+
+
+def test_early_window_fit_is_exact_on_a_straight_line():
+    c = ditching_case()
+    assert abs(paper_report.up_window(c, 0.1, 0.2) - 22.0) < 1e-9
+    assert np.isnan(paper_report.up_window(c, 0.1, 0.15))          # two probes: no fit
+
+
+def test_sharp_root_reaches_back_to_0_1_m_when_too_few_probes():
+    c = ditching_case()
+    # run.py's fit from 0.15 m had only 2 sharp probes (nan): the report fits 0.1-0.2 m instead of
+    # falling back to the whole-row fit (15 m/s here), which mixes the two regimes
+    assert abs(paper_report.up_sharp(c) - 22.0) < 1e-9
+    c["regimes"]["sharp"]["U_P"] = [21.0, 0.1]                      # run.py's own fit, where it has one
+    assert paper_report.up_sharp(c) == 21.0
+    c["regimes"]["ahead"]["s"] = []                                 # one regime only: the whole fit
+    assert paper_report.up_sharp(c) == 15.0
+
+
+def test_report_column_only_where_the_window_is_past_the_first_contact(tmp_path):
+    for name, levels in (("dit10_6", 6), ("dit10_3", 3)):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "summary.json").write_text(json.dumps(ditching_case(levels)))
+    assert paper_report.main([str(tmp_path)]) == 0
+    rows = [r for r in (tmp_path / "report.md").read_text().splitlines() if r.startswith("| 2D")]
+    cols = {r.split("|")[4].strip(): [x.strip() for x in r.split("|")] for r in rows}
+    header = [x.strip() for x in (tmp_path / "report.md").read_text().splitlines()
+              if x.startswith("| dim")][0].split("|")
+    k = [x.strip() for x in header].index("U_P 0.1-0.2 m")
+    assert cols["6"][k] == "22.00"
+    assert cols["3"][k] == "-"                                      # 0.1 m is 8 dx_min at 12.5 mm
+    assert (tmp_path / "error_vs_runtime.png").stat().st_size > 1000
