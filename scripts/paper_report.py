@@ -1,7 +1,8 @@
 """Tables and error-against-run-time plots of the refined paper-size runs (make paper).
 
     python scripts/paper_report.py OUTD      # reads OUTD/<case>/summary.json, writes OUTD/report.md
-                                             # and OUTD/error_vs_runtime.png
+                                             # and OUTD/error_vs_runtime.png (every run) and
+                                             # OUTD/error_vs_runtime_current.png (the scheme as it stands)
 Cases: v4_<levels> (vertical 4 deg plate, dx0 = 20 mm), dit10_<levels> / dit4_<levels> (2D ditching,
 dx0 = 100 mm), dit10_3d_<levels> (3D). The particle gain is against a uniform run at the same
 dx_min in the same tank (water area / dx_min^d particles)."""
@@ -165,7 +166,48 @@ def main(argv):
     ax.grid(True, which="both", alpha=0.3)
     fig.savefig(outd / "error_vs_runtime.png", dpi=110)
     print(f"plot: {outd / 'error_vs_runtime.png'}")
+    plot_current(vert, dit, outd / "error_vs_runtime_current.png", plt)
     return 0
+
+
+def plot_current(vert, dit, path, plt):
+    """error against cost of the scheme as it stands (walldiv mirror; ditching: separation, boxes
+    deep under the plate, dx0 = 100 mm), one line per case whatever the probe row, U_P of the
+    sharp-root phase (the whole fit where there is one regime)"""
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    cost = lambda c: c["wall"] * c.get("nprocs", 1)
+    v = [c for c in vert if walldiv(c) == "mirror"]
+    if v:
+        ax.loglog([cost(c) for c in v], [abs(c["U_P"] / REF_VERTICAL - 1) for c in v], "o-",
+                  label="vertical 4 deg plate: |U_P/117 - 1|")
+        for c in v:
+            ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=8)
+    for alpha in sorted(REF_DITCH, reverse=True):
+        s = sorted((c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
+                    and walldiv(c) == "mirror" and separation(c) >= 0 and layout(c)[1] > 0),
+                   key=lambda c: c["levels"])
+        if not s:
+            continue
+        e = [abs(up_sharp(c) / REF_DITCH[alpha] - 1) for c in s]
+        line, = ax.loglog([cost(c) for c in s], e, "^-", label=f"2D ditching {alpha:g} deg: |U_P/{REF_DITCH[alpha]} - 1|, "
+                          "sharp-root phase (from 0.15 m to the regime change or the last probe)")
+        for c, ee in zip(s, e):
+            ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=8)
+        # 10 deg: the same probes for every level (the window 6 levels leaves before its regime change)
+        w = [(cost(c), abs(up_window(c, *EARLY) / REF_DITCH[alpha] - 1)) for c in s
+             if alpha == 10.0 and EARLY[0] >= 16 * c["dx_min"] - 1e-12]
+        if w:
+            ax.loglog(*zip(*w), "v--", color=line.get_color(), mfc="none",
+                      label=f"  the same over {EARLY[0]:g}-{EARLY[1]:g} m at every level")
+    ax.axhline(0.05, color="k", lw=0.8, ls=":", label="5% (the issue's targets)")
+    ax.set_xlabel("cost [core-seconds: run time x ranks] (2-core machine)")
+    ax.set_ylabel("relative error of U_P against the seed's SPH")
+    ax.set_title("walldiv mirror; ditching with separation 1 bar and boxes 8 R deep", fontsize=9)
+    ax.legend(fontsize=7, loc="center")          # the middle of the log axis stays empty
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"plot: {path}")
 
 
 if __name__ == "__main__":

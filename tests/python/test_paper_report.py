@@ -54,3 +54,4 @@ def test_report_column_only_where_the_window_is_past_the_first_contact(tmp_path)
     assert cols["6"][k] == "22.00"
     assert cols["3"][k] == "-"                                      # 0.1 m is 8 dx_min at 12.5 mm
     assert (tmp_path / "error_vs_runtime.png").stat().st_size > 1000
+    assert (tmp_path / "error_vs_runtime_current.png").stat().st_size > 1000
