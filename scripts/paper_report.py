@@ -35,6 +35,14 @@ def up_window(c, lo, hi):
     return propagation_speed(s[m], t[m])[0] if m.sum() >= 3 else np.nan
 
 
+def up_early(c):
+    """U_P over EARLY at 10 deg where 0.1 m is at least 16 dx_min from the trailing edge, else nan:
+    at 4 deg, and at 10 deg at 12.5 mm and coarser, the probes there still see the first contact's
+    transient (apparent speeds of 27-85 m/s)"""
+    ok = c["alpha"] == 10.0 and EARLY[0] >= 16 * c["dx_min"] - 1e-12
+    return up_window(c, *EARLY) if ok else np.nan
+
+
 def up_sharp(c):
     """U_P of the sharp-root phase (examples/ditching/run.py): the whole fit where the wetted
     front never ran ahead of the peak. Where fewer than 3 probes from 0.15 m lie in that phase
@@ -115,9 +123,7 @@ def main(argv):
             d = c.get("dim", 2)
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
             ref = REF_DITCH.get(c["alpha"], np.nan)
-            # at 4 deg, and at 10 deg where 0.1 m is under 16 dx_min (12.5 mm and coarser), the probes at
-            # 0.1-0.2 m still see the first contact's transient (apparent speeds of 27-85 m/s)
-            early = f"{up_window(c, *EARLY):.2f}" if c["alpha"] == 10.0 and EARLY[0] >= 16 * c["dx_min"] - 1e-12 else "-"
+            early = f"{up_early(c):.2f}" if np.isfinite(up_early(c)) else "-"
             lines.append(f"| {d}D | {c['alpha']:g} | {dx0(c)*1e3:.0f} | {c['levels']} | {c['dx_min']*1e3:.4g} | "
                          f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
@@ -194,12 +200,11 @@ def plot_current(vert, dit, path, plt):
         for c, ee in zip(s, e):
             ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=8)
         # 10 deg: the same probes for every level (the window 6 levels leaves before its regime change)
-        w = [(cost(c), abs(up_window(c, *EARLY) / REF_DITCH[alpha] - 1)) for c in s
-             if alpha == 10.0 and EARLY[0] >= 16 * c["dx_min"] - 1e-12]
+        w = [(cost(c), abs(up_early(c) / REF_DITCH[alpha] - 1)) for c in s if np.isfinite(up_early(c))]
         if w:
             ax.loglog(*zip(*w), "v--", color=line.get_color(), mfc="none",
                       label=f"  the same over {EARLY[0]:g}-{EARLY[1]:g} m at every level")
-    ax.axhline(0.05, color="k", lw=0.8, ls=":", label="5% (the issue's targets)")
+    ax.axhline(0.05, color="k", lw=0.8, ls=":", label="5%")
     ax.set_xlabel("cost [core-seconds: run time x ranks] (2-core machine)")
     ax.set_ylabel("relative error of U_P against the seed's SPH")
     ax.set_title("walldiv mirror; ditching with separation 1 bar and boxes 8 R deep", fontsize=9)
