@@ -11,7 +11,8 @@
 #   2D ditching 10 deg with boxes 8 R deep under the plate (--below 5): 4, 5 levels;
 #     6 levels with probes to 0.3 m (the root changes regime at 0.25 m); 4 deg, 4 and 5 levels
 #     to P16, 6 levels to 0.5 m   measured (walldiv mirror): 8, 31 min (1 rank, shared);
-#     6 levels 46 min (2 ranks); 4 deg 10, 27 min (1 rank, shared), 6 levels 39 min (2 ranks)
+#     6 levels 46 min (2 ranks); 4 deg 10, 27 min (1 rank, shared), 6 levels 39 min (2 ranks),
+#     7 levels to 0.25 m (probes 0.15-0.25 m, 6.6 ms) about 70 min (2 ranks)
 #   (every ditching case above separates the water from the plate at 1 bar of tension, run.py's
 #   default; 1 rank, shared: 10 deg 3, 4, 5 levels 4, 6, 24 min; deep 4, 5 levels 8, 32 min;
 #   4 deg deep 4 levels 7 min)
@@ -51,6 +52,7 @@ run dit10_6_deep examples/ditching/run.py --levels 6 --below 5 --smax 0.3
 run dit4_5_deep examples/ditching/run.py --alpha 4 --levels 5 --smax 0.8 --below 5
 run dit4_4_deep examples/ditching/run.py --alpha 4 --levels 4 --smax 0.8 --below 5
 run dit4_6_deep examples/ditching/run.py --alpha 4 --levels 6 --below 5
+run dit4_7_deep examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.25 --tend 0.0066
 for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_nosep examples/ditching/run.py --levels $L --below 5 --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_body examples/ditching/run.py --levels $L --below 5 --walldiv body; done
