@@ -56,6 +56,19 @@ def up_sharp(c):
     return up_window(c, EARLY[0], max(sharp)) if sharp else np.nan
 
 
+def cost(c):
+    """core-seconds (run time x ranks): 1- and 2-rank runs on one axis"""
+    return c["wall"] * c.get("nprocs", 1)
+
+
+def plot_vertical(ax, runs, label, fontsize):
+    """the vertical plate's error against cost, each point named by its dx_min"""
+    err = [abs(c["U_P"] / REF_VERTICAL - 1) for c in runs]
+    ax.loglog([cost(c) for c in runs], err, "o-", label=label)
+    for c, e in zip(runs, err):
+        ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), e), fontsize=fontsize)
+
+
 DEFAULT_LAYOUT = (3.0, 0.0, 3.0)         # run.py's --margin, --below, --nest (older runs record none)
 
 
@@ -140,13 +153,8 @@ def main(argv):
     fig = plt.figure(figsize=(8.5, 9.5))
     ax = fig.add_axes([0.11, 0.5, 0.85, 0.46])
     ax.set_prop_cycle(color=plt.get_cmap("tab20").colors)
-    cost = lambda c: c["wall"] * c.get("nprocs", 1)      # core-seconds: 1- and 2-rank runs on one axis
     for wd in sorted({walldiv(c) for c in vert}):
-        s = [c for c in vert if walldiv(c) == wd]
-        ax.loglog([cost(c) for c in s], [abs(c["U_P"] / REF_VERTICAL - 1) for c in s], "o-",
-                  label=f"vertical 4 deg, walldiv {wd}: |U_P/117 - 1|")
-        for c in s:
-            ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=7)
+        plot_vertical(ax, [c for c in vert if walldiv(c) == wd], f"vertical 4 deg, walldiv {wd}: |U_P/117 - 1|", 7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
     series = sorted({(c["alpha"], c["probes"][-1], layout(c), separation(c), walldiv(c)) for c in dit
                      if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
@@ -181,13 +189,9 @@ def plot_current(vert, dit, path, plt):
     deep under the plate, dx0 = 100 mm), one line per case whatever the probe row, U_P of the
     sharp-root phase (the whole fit where there is one regime)"""
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    cost = lambda c: c["wall"] * c.get("nprocs", 1)
     v = [c for c in vert if walldiv(c) == "mirror"]
     if v:
-        ax.loglog([cost(c) for c in v], [abs(c["U_P"] / REF_VERTICAL - 1) for c in v], "o-",
-                  label="vertical 4 deg plate: |U_P/117 - 1|")
-        for c in v:
-            ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), abs(c["U_P"] / REF_VERTICAL - 1)), fontsize=8)
+        plot_vertical(ax, v, "vertical 4 deg plate: |U_P/117 - 1|", 8)
     for alpha in sorted(REF_DITCH, reverse=True):
         s = sorted((c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
                     and walldiv(c) == "mirror" and separation(c) >= 0 and layout(c)[1] > 0),
