@@ -74,6 +74,7 @@ def main(argv=None):
     ap.add_argument("--tend", type=float, default=0.0,
                     help="run length (s); default 1.4 smax / U_P,seed (3D: the root is slower, give more)")
     ap.add_argument("--smax", type=float, default=0.5, help="last probe (m from the trailing edge)")
+    ap.add_argument("--ds", type=float, default=0.05, help="probe spacing along the centreline (m)")
     ap.add_argument("--sensor", type=float, default=0.0038, help="sensor diameter (m), 0: point values")
     ap.add_argument("--tol", type=float, default=0.05, help="U_P tolerance against the seed's SPH value")
     ap.add_argument("--balance", type=int, default=500,
@@ -94,7 +95,9 @@ def main(argv=None):
     if a.dx0 is None:
         a.dx0 = 0.1 if a.dim == 2 else 0.4     # the seed: 2D 100 mm, 3D 400 mm coarsest
     dx = a.dx0 / 2 ** a.levels
-    row = [round(s, 4) for s in np.arange(0.05, a.smax + 1e-9, 0.05)]
+    if not 0.0 < a.ds <= a.smax:
+        ap.error(f"--ds {a.ds} must be in (0, smax = {a.smax}]")
+    row = [round(s, 4) for s in np.arange(a.ds, a.smax + 1e-9, a.ds)]
     pos = sorted(set(row + [s for s in NAMED.values() if s <= a.smax]))
     # 3D: the centreline row first, then rows off the centreline (one half: the flow is symmetric)
     wrows = [0.0] + [w for w in map(float, a.wrows.split(",")) if w != 0.0] if a.dim == 3 else [0.0]

@@ -214,6 +214,10 @@ create_atoms 2 region walls
             d = self.dx0 / 2 ** l
             lines += [f"pair_coeff {t} {t} {d:.10g}", f"pair_coeff 2 {t} {d:.10g}", f"pair_coeff 3 {t} {d:.10g}"]
         # (two levels: pair rsph sets their interpolation spacing itself)
+        # wall-wall pairs are excluded from the lists, but their cutoff sizes the walls' bins
+        # and stencils under 'neighbor multi': the plate at its own (finest) spacing, else
+        # every fine fluid particle would scan 0.2 m bins of plate particles at each build
+        lines += [f"pair_coeff 3 3 {self.dx:.10g}", f"pair_coeff 2 3 {self.dx:.10g}"]
         if self.balance:    # recursive bisection (fix balance rcb) needs the tiled communication
             lines.append("comm_style tiled")
         nmax = 8000 + len(self.plate_particles()[0])

@@ -1,0 +1,30 @@
+"""Input generation of the plate scenes (no LAMMPS run)."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from riemannsph.scenes import PlateScene  # noqa: E402
+
+
+def coeffs(sc):
+    """the spacing each type pair ends with (later pair_coeff lines override earlier ones)"""
+    out = {}
+    for line in sc.pair_commands().splitlines():
+        w = line.split()
+        if w and w[0] == "pair_coeff":
+            out[(w[1], w[2])] = float(w[3])
+    return out
+
+
+def test_refined_plate_keeps_the_fluid_spacings_and_bins_the_plate_at_its_own():
+    sc = PlateScene(levels=3, dx=0.005)
+    c = coeffs(sc)
+    # fluid level l and its pairs with the tank walls (2) and the plate (3): level l's spacing
+    for l, t in enumerate(sc.fluid_types):
+        d = 0.04 / 2 ** l
+        for pair in ((str(t), str(t)), ("2", str(t)), ("3", str(t))):
+            assert abs(c[pair] - d) < 1e-12, (pair, c[pair], d)
+    # wall-wall pairs are excluded from the lists; their spacing only sizes the bins and
+    # stencils of 'neighbor multi': the plate's must be its own (the finest), not the tank's
+    assert c[("3", "3")] == sc.dx and c[("2", "3")] == sc.dx
+    assert "neighbor" in sc.pair_commands() and "multi" in sc.pair_commands()
