@@ -53,6 +53,7 @@ run dit4_5_deep examples/ditching/run.py --alpha 4 --levels 5 --smax 0.8 --below
 run dit4_4_deep examples/ditching/run.py --alpha 4 --levels 4 --smax 0.8 --below 5
 run dit4_6_deep examples/ditching/run.py --alpha 4 --levels 6 --below 5
 run dit4_7_deep examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.25 --tend 0.0066
+run dit4_8_deep examples/ditching/run.py --alpha 4 --levels 8 --below 5 --smax 0.2 --ds 0.025 --tend 0.0052
 for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_nosep examples/ditching/run.py --levels $L --below 5 --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_body examples/ditching/run.py --levels $L --below 5 --walldiv body; done

@@ -23,37 +23,53 @@ def dx0(c):
     return c["dx_min"] * 2 ** c["levels"]
 
 
-# the early window every 10 deg run's sharp root covers: at 6 levels the root changes regime at
-# 0.25 m, so over 0.1-0.2 m all resolutions compare on the same probes
-EARLY = (0.1, 0.2)
+# the early window of each pitch, the same probes at every level, and how far from the trailing
+# edge (in dx_min) its start must lie for the probes there to be past the first contact's transient.
+# 10 deg: at 6 levels the root changes regime at 0.25 m; at 12.5 mm and coarser 0.1 m sees the first
+# contact (apparent speeds of 27-85 m/s). 4 deg: the 7-level run reaches 0.25 m, the 8-level one
+# 0.2 m; at 4 levels (6.25 mm) the local speeds to 0.25 m (40 dx_min) are 78 and 61 m/s.
+EARLY = {10.0: (0.1, 0.2, 16), 4.0: (0.15, 0.2, 48)}
 
 
-def up_window(c, lo, hi):
-    """U_P fitted to the peak times of the probes at lo <= s <= hi (nan with fewer than 3)"""
+def up_window(c, lo, hi, secant=False):
+    """U_P fitted to the peak times of the probes at lo <= s <= hi (nan with fewer than 3; with
+    secant, two probes give the secant speed between them)"""
     s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
     m = (s >= lo - 1e-9) & (s <= hi + 1e-9) & np.isfinite(t)
-    return propagation_speed(s[m], t[m])[0] if m.sum() >= 3 else np.nan
+    if m.sum() >= 3:
+        return propagation_speed(s[m], t[m])[0]
+    if secant and m.sum() == 2:
+        return float(np.diff(s[m])[0] / np.diff(t[m])[0])
+    return np.nan
+
+
+def early_window(c):
+    """(lo, hi) of the pitch's early window, or None where the run's probes there are too close
+    to the trailing edge (in dx_min) or the pitch has none"""
+    w = EARLY.get(c["alpha"])
+    if w is None or w[0] < w[2] * c["dx_min"] - 1e-12:
+        return None
+    return w[:2]
 
 
 def up_early(c):
-    """U_P over EARLY at 10 deg where 0.1 m is at least 16 dx_min from the trailing edge, else nan:
-    at 4 deg, and at 10 deg at 12.5 mm and coarser, the probes there still see the first contact's
-    transient (apparent speeds of 27-85 m/s)"""
-    ok = c["alpha"] == 10.0 and EARLY[0] >= 16 * c["dx_min"] - 1e-12
-    return up_window(c, *EARLY) if ok else np.nan
+    """U_P over the pitch's early window (the 4 deg window: the secant where the row has only its
+    two end probes, 0.05 m apart), nan where early_window is None"""
+    w = early_window(c)
+    return up_window(c, *w, secant=c["alpha"] == 4.0) if w else np.nan
 
 
 def up_sharp(c):
     """U_P of the sharp-root phase (examples/ditching/run.py): the whole fit where the wetted
     front never ran ahead of the peak. Where fewer than 3 probes from 0.15 m lie in that phase
-    (run.py then records nan), the fit reaches back to 0.1 m (EARLY)."""
+    (run.py then records nan), the fit reaches back to 0.1 m (the 10 deg early window)."""
     r = c.get("regimes", {})
     if not r.get("ahead", {}).get("s"):
         return c["U_P"]
     if np.isfinite(r["sharp"]["U_P"][0]):
         return r["sharp"]["U_P"][0]
     sharp = r["sharp"]["s"]
-    return up_window(c, EARLY[0], max(sharp)) if sharp else np.nan
+    return up_window(c, EARLY[10.0][0], max(sharp)) if sharp else np.nan
 
 
 def cost(c):
@@ -129,7 +145,8 @@ def main(argv):
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
-                  "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | U_P 0.1-0.2 m | "
+                  "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | "
+                  "U_P early (10 deg 0.1-0.2 m, 4 deg 0.15-0.2 m) | "
                   "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes, separation, walldiv |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
@@ -203,11 +220,13 @@ def plot_current(vert, dit, path, plt):
                           "sharp-root phase (from 0.15 m to the regime change or the last probe)")
         for c, ee in zip(s, e):
             ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=8)
-        # 10 deg: the same probes for every level (the window 6 levels leaves before its regime change)
+        # the same probes for every level (10 deg: the window 6 levels leaves before its regime
+        # change; 4 deg: the one 8 levels reaches)
         w = [(cost(c), abs(up_early(c) / REF_DITCH[alpha] - 1)) for c in s if np.isfinite(up_early(c))]
         if w:
+            lo, hi = EARLY[alpha][:2]
             ax.loglog(*zip(*w), "v--", color=line.get_color(), mfc="none",
-                      label=f"  the same over {EARLY[0]:g}-{EARLY[1]:g} m at every level")
+                      label=f"  the same over {lo:g}-{hi:g} m at every level")
     ax.axhline(0.05, color="k", lw=0.8, ls=":", label="5%")
     ax.set_xlabel("cost [core-seconds: run time x ranks] (2-core machine)")
     ax.set_ylabel("relative error of U_P against the seed's SPH")

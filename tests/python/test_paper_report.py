@@ -50,8 +50,21 @@ def test_report_column_only_where_the_window_is_past_the_first_contact(tmp_path)
     cols = {r.split("|")[4].strip(): [x.strip() for x in r.split("|")] for r in rows}
     header = [x.strip() for x in (tmp_path / "report.md").read_text().splitlines()
               if x.startswith("| dim")][0].split("|")
-    k = [x.strip() for x in header].index("U_P 0.1-0.2 m")
+    k = [x.strip() for x in header].index("U_P early (10 deg 0.1-0.2 m, 4 deg 0.15-0.2 m)")
     assert cols["6"][k] == "22.00"
     assert cols["3"][k] == "-"                                      # 0.1 m is 8 dx_min at 12.5 mm
     assert (tmp_path / "error_vs_runtime.png").stat().st_size > 1000
     assert (tmp_path / "error_vs_runtime_current.png").stat().st_size > 1000
+
+
+def test_4_deg_early_window_takes_the_secant_of_its_two_end_probes():
+    c = ditching_case(levels=7, u_sharp=38.0, s_change=1.0)
+    c["alpha"] = 4.0
+    # probes 0.05 m apart: only 0.15 and 0.2 m in the window, the secant speed between them
+    assert abs(paper_report.up_early(c) - 38.0) < 1e-9
+    assert np.isnan(paper_report.up_window(c, 0.15, 0.2))         # (a fit needs three)
+    c["probes"] = [0.15, 0.175, 0.2]                               # a finer row: the fit
+    c["peak_times"] = [1e-3 + x / 39.0 for x in c["probes"]]
+    assert abs(paper_report.up_early(c) - 39.0) < 1e-9
+    c["dx_min"] = 0.1 / 2 ** 4                                     # 0.15 m = 24 dx_min < 48: none
+    assert np.isnan(paper_report.up_early(c))
