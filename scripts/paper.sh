@@ -6,6 +6,9 @@
 #   2D ditching 4 deg, 4, 5 levels, probes to P16 (0.8 m)                       ~ 7, 24 min (1 rank)
 #   2D ditching 4 deg, 6 levels (1.5625 mm), probes to 0.5 m                   ~ 35 min
 #   2D ditching 4 deg, 8 levels (0.390625 mm)                                   several hours (not run here)
+#   2D ditching 4 deg, 8 levels, boxes deep, probes every 25 mm to 0.2 m (dit4_8_deep)   2.3 h (2 ranks;
+#     measured after the plate-bin fix of the refined scenes, commit 24245ff, which made the runs
+#     faster: the times above were measured before it)
 #   3D ditching 10 deg, dx0 = 800 mm, 5 levels (25 mm), to P16 (70 ms)         ~ 1.6 h (2 ranks)
 #   2D ditching at the same levels and dx_min (its 2D reference)               ~ 2 min
 #   2D ditching 10 deg with boxes 8 R deep under the plate (--below 5): 4, 5 levels;
