@@ -53,10 +53,10 @@ def early_window(c):
 
 
 def up_early(c):
-    """U_P over the pitch's early window (the 4 deg window: the secant where the row has only its
-    two end probes, 0.05 m apart), nan where early_window is None"""
+    """U_P over the pitch's early window, nan where early_window is None; a row with only the
+    window's two end probes there (4 deg, probes 0.05 m apart) gives the secant between them"""
     w = early_window(c)
-    return up_window(c, *w, secant=c["alpha"] == 4.0) if w else np.nan
+    return up_window(c, *w, secant=True) if w else np.nan
 
 
 def up_sharp(c):
