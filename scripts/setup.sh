@@ -70,7 +70,7 @@ fi
 if [ -z "${LAMMPS_BUILD_DIR:-}" ]; then
   LAMMPS_BUILD_DIR="$RSPH_CACHE/lammps-build-4Feb2025-plugin-sph"
   if [ ! -f "$LAMMPS_BUILD_DIR/liblammps.so" ] || [ ! -x "$LAMMPS_BUILD_DIR/lmp" ]; then
-    log "building LAMMPS (about 3 minutes on 2 cores)"
+    log "building LAMMPS (about 9 minutes on 2 cores)"
     cmake -S "$LAMMPS_SOURCE_DIR/cmake" -B "$LAMMPS_BUILD_DIR" -G Ninja \
       -D CMAKE_BUILD_TYPE=Release -D BUILD_SHARED_LIBS=on -D BUILD_MPI=on -D BUILD_OMP=on \
       -D PKG_PLUGIN=on -D PKG_SPH=on -D LAMMPS_SIZES=smallbig -D WITH_JPEG=off -D WITH_PNG=off \
