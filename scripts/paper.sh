@@ -63,7 +63,7 @@ run dit4_8_deep examples/ditching/run.py --alpha 4 --levels 8 --below 5 --smax 0
 run dit4_5_box_b5 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5
 run dit4_5_box_b13 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 13
 run dit4_5_box_n6 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --nest 6
-# 10 deg, 5 levels, deep boxes, probes to 0.7 m: both regimes of the root (past 160 dx_min = 0.5 m)
+# 10 deg, 5 levels, deep boxes, probes to 0.7 m: both regimes of the root (past 160 dx_min = 0.5 m), 41 min
 run dit10_5_deep_07 examples/ditching/run.py --levels 5 --below 5 --smax 0.7
 for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_nosep examples/ditching/run.py --levels $L --below 5 --separation -1; done
