@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The paper-size refined runs (make paper), 2 MPI ranks, with the run times measured here
 # (2-core machine; see the README's table). Writes out/paper/<case>/ and out/paper/report.md.
-#   vertical 4 deg plate, dx0 = 20 mm: 3, 4, 5 levels (2.5, 1.25, 0.625 mm)   ~ 3, 10 min, 1.7 h
-#     (walldiv mirror, 2 ranks: 1.25 mm 604 s; 0.625 mm 3947 s to t = 6.56 ms of 9.0, the rest estimated)
+#   vertical 4 deg plate, dx0 = 20 mm: 3, 4, 5 levels (2.5, 1.25, 0.625 mm)   ~ 3, 10, 66 min
+#     (walldiv mirror, 2 ranks: 1.25 mm 604 s; 0.625 mm 3947 s to t = 6.56 ms, --tend)
 #   2D ditching 10 deg, dx0 = 100 mm: 3, 4, 5, 6 levels (down to 1.5625 mm)     ~ 2, 6, 15, 70 min
 #   2D ditching 4 deg, 4, 5 levels, probes to P16 (0.8 m)                       ~ 7, 24 min (1 rank)
 #   2D ditching 4 deg, 6 levels (1.5625 mm), probes to 0.5 m                   ~ 35 min
@@ -43,7 +43,9 @@ run() { name=$1; shift
         mpirun -np "$NP" --oversubscribe "$PY" "$@" "${extra[@]}" --report "" --out "$OUTD/$name" \
           || echo "case $name: a check failed (see above)"; }
 for L in 3 4 5; do
-  run v4_$L examples/plate4deg/run.py --levels $L --dx "$(python3 -c "print(0.02 / 2**$L)")"
+  # 0.625 mm: to t = 6.56 ms, when the peak has passed every probe (the measured run)
+  run v4_$L examples/plate4deg/run.py --levels $L --dx "$(python3 -c "print(0.02 / 2**$L)")" \
+    $([ "$L" = 5 ] && echo --tend 0.00656)
 done
 for L in 3 4 5 6; do run dit10_$L examples/ditching/run.py --levels $L; done
 for L in 4 5; do run dit4_$L examples/ditching/run.py --alpha 4 --levels $L --smax 0.8; done

@@ -43,6 +43,8 @@ def main(argv=None):
     ap.add_argument("--walldiv", default="mirror", choices=("mirror", "body"),
                     help="pair rsph walldiv: the plate in div v0 as the water's mirror image (default) "
                          "or with its own velocity (body: the runs before 2026-12-14)")
+    ap.add_argument("--tend", type=float, default=0.0,
+                    help="end time (s); 0: until the spray root has crossed the plate")
     ap.add_argument("--out", default=str(ROOT / "out" / "plate4deg"))
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
@@ -52,7 +54,7 @@ def main(argv=None):
     root = comm is None or comm.rank == 0
     sc = PlateScene(dx=a.dx, width=a.width, depth=a.depth, c0=a.c0, probes=pos, out=str(out),
                     left_wall=a.symmetric, sensor=a.sensor, filter_rate=1e5, snapshots=6, levels=a.levels,
-                    walldiv=a.walldiv)
+                    walldiv=a.walldiv, t_end=a.tend)
     if root:
         print(f"      running the 4 deg plate{' (symmetric)' if a.symmetric else ''}, dx = {a.dx} m"
               f"{f' ({a.levels} levels of refinement)' if a.levels else ''} "
