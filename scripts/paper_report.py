@@ -86,6 +86,7 @@ def plot_vertical(ax, runs, label, fontsize):
 
 
 DEFAULT_LAYOUT = (3.0, 0.0, 3.0)         # run.py's --margin, --below, --nest (older runs record none)
+DEEP_LAYOUT = (3.0, 5.0, 3.0)            # --below 5: the boxes 8 R deep under the plate (the series since 2026-12-13)
 
 
 def layout(c):
@@ -106,11 +107,22 @@ def walldiv(c):
     return c.get("walldiv", "body")
 
 
+def default_scheme(c):
+    """True for a run with the default limiter and shifting speed (the sensitivity runs are not
+    points of a convergence series)"""
+    return c.get("limiter", "minmod") == "minmod" and c.get("shift_uref", 1.5) == 1.5
+
+
 def setup_name(c):
     """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
     m, b, n = layout(c)
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
     sep += f", walldiv {walldiv(c)}"
+    # scheme settings other than the defaults (recorded from 2026-12-14 on; older runs used them)
+    if c.get("limiter", "minmod") != "minmod":
+        sep += f", limiter {c['limiter']}"
+    if c.get("shift_uref") not in (None, 1.5):
+        sep += f", shift uref {c['shift_uref']:g} m/s"
     if (m, b, n) == DEFAULT_LAYOUT:
         return f"default boxes, {sep}"
     return f"margin {m:g} R, {m + b:g} R below, nest {n:g}, {sep}"
@@ -174,10 +186,11 @@ def main(argv):
         plot_vertical(ax, [c for c in vert if walldiv(c) == wd], f"vertical 4 deg, walldiv {wd}: |U_P/117 - 1|", 7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
     series = sorted({(c["alpha"], c["probes"][-1], layout(c), separation(c), walldiv(c)) for c in dit
-                     if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9})
+                     if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and default_scheme(c)})
     for alpha, smax, lay, sep, wd in series:
         s = [c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
-             and c["probes"][-1] == smax and layout(c) == lay and separation(c) == sep and walldiv(c) == wd]
+             and c["probes"][-1] == smax and layout(c) == lay and separation(c) == sep and walldiv(c) == wd
+             and default_scheme(c)]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
             deep = lay != DEFAULT_LAYOUT
@@ -211,7 +224,8 @@ def plot_current(vert, dit, path, plt):
         plot_vertical(ax, v, "vertical 4 deg plate: |U_P/117 - 1|", 8)
     for alpha in sorted(REF_DITCH, reverse=True):
         s = sorted((c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
-                    and walldiv(c) == "mirror" and separation(c) >= 0 and layout(c)[1] > 0),
+                    and walldiv(c) == "mirror" and separation(c) >= 0 and layout(c) == DEEP_LAYOUT
+                    and default_scheme(c)),
                    key=lambda c: c["levels"])
         if not s:
             continue

@@ -68,3 +68,15 @@ def test_4_deg_early_window_takes_the_secant_of_its_two_end_probes():
     assert abs(paper_report.up_early(c) - 39.0) < 1e-9
     c["dx_min"] = 0.1 / 2 ** 4                                     # 0.15 m = 24 dx_min < 48: none
     assert np.isnan(paper_report.up_early(c))
+
+
+def test_sensitivity_runs_are_named_and_kept_out_of_the_convergence_series():
+    c = ditching_case()
+    c.update(box=dict(margin=3.0, below=5.0, nest=3.0), separation=1e5, walldiv="mirror")
+    assert paper_report.default_scheme(c)
+    assert paper_report.setup_name(c) == "margin 3 R, 8 R below, nest 3, separation 1 bar, walldiv mirror"
+    c.update(limiter="vanleer", shift_uref=40.0)
+    assert not paper_report.default_scheme(c)
+    assert paper_report.setup_name(c).endswith("walldiv mirror, limiter vanleer, shift uref 40 m/s")
+    c.update(limiter="minmod", shift_uref=1.5)                       # what run.py records by default
+    assert paper_report.default_scheme(c)
