@@ -65,6 +65,12 @@ run dit4_8_deep examples/ditching/run.py --alpha 4 --levels 8 --below 5 --smax 0
 run dit4_5_box_b5 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5
 run dit4_5_box_b13 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 13
 run dit4_5_box_n6 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --nest 6
+# the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
+# each, two sharing the cores)
+run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer
+run dit4_5_uref40 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --uref 40
+# 10 deg, 6 levels, the finest water 100 mm deep under the plate, probes to 0.25 m: 67 min (2 ranks)
+run dit10_6_b13 examples/ditching/run.py --levels 6 --below 13 --smax 0.25
 # 10 deg, 5 levels, deep boxes, probes to 0.7 m: both regimes of the root (past 160 dx_min = 0.5 m), 41 min
 run dit10_5_deep_07 examples/ditching/run.py --levels 5 --below 5 --smax 0.7
 for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
