@@ -107,22 +107,28 @@ def walldiv(c):
     return c.get("walldiv", "body")
 
 
+# pair rsph's limiter and the ditching run's shifting speed (its vertical speed V); runs before
+# 2026-12-14 record neither and used these
+DEFAULT_SCHEME = dict(limiter="minmod", shift_uref=1.5)
+
+
+def scheme_changes(c):
+    """the scheme settings of a run that differ from DEFAULT_SCHEME, in words"""
+    words = dict(limiter=lambda v: f"limiter {v}", shift_uref=lambda v: f"shift uref {v:g} m/s")
+    return [words[k](c[k]) for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
+
+
 def default_scheme(c):
-    """True for a run with the default limiter and shifting speed (the sensitivity runs are not
-    points of a convergence series)"""
-    return c.get("limiter", "minmod") == "minmod" and c.get("shift_uref", 1.5) == 1.5
+    """True for a run with the default scheme settings (the sensitivity runs are not points of a
+    convergence series)"""
+    return not scheme_changes(c)
 
 
 def setup_name(c):
     """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
     m, b, n = layout(c)
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
-    sep += f", walldiv {walldiv(c)}"
-    # scheme settings other than the defaults (recorded from 2026-12-14 on; older runs used them)
-    if c.get("limiter", "minmod") != "minmod":
-        sep += f", limiter {c['limiter']}"
-    if c.get("shift_uref") not in (None, 1.5):
-        sep += f", shift uref {c['shift_uref']:g} m/s"
+    sep = ", ".join([sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
     if (m, b, n) == DEFAULT_LAYOUT:
         return f"default boxes, {sep}"
     return f"margin {m:g} R, {m + b:g} R below, nest {n:g}, {sep}"
@@ -185,12 +191,10 @@ def main(argv):
     for wd in sorted({walldiv(c) for c in vert}):
         plot_vertical(ax, [c for c in vert if walldiv(c) == wd], f"vertical 4 deg, walldiv {wd}: |U_P/117 - 1|", 7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
-    series = sorted({(c["alpha"], c["probes"][-1], layout(c), separation(c), walldiv(c)) for c in dit
-                     if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and default_scheme(c)})
-    for alpha, smax, lay, sep, wd in series:
-        s = [c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9
-             and c["probes"][-1] == smax and layout(c) == lay and separation(c) == sep and walldiv(c) == wd
-             and default_scheme(c)]
+    pool = [c for c in dit if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and default_scheme(c)]
+    key = lambda c: (c["alpha"], c["probes"][-1], layout(c), separation(c), walldiv(c))
+    for alpha, smax, lay, sep, wd in sorted({key(c) for c in pool}):
+        s = [c for c in pool if key(c) == (alpha, smax, lay, sep, wd)]
         if s:
             e = [abs(c["U_P"] / REF_DITCH[alpha] - 1) for c in s]
             deep = lay != DEFAULT_LAYOUT

@@ -110,6 +110,11 @@ class PlateScene:
         """atom type of each level: 1 for level 0, then 4, 5, ... (2: tank walls, 3: plate)"""
         return [1] + [4 + k for k in range(self.levels)]
 
+    @property
+    def shift_speed(self):
+        """the reference speed fix rsph/shift runs with (shift_uref, or the vertical speed U)"""
+        return self.shift_uref or self.U
+
     def boxes(self):
         """refinement boxes 1..levels (xlo xhi ylo yhi [zlo zhi]) at t = 0, nested around the plate"""
         pts = self.plate_particles()[0]
@@ -303,7 +308,7 @@ pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separatio
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
 fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3 cfl {self.cfl:.10g}
-{"fix shift water rsph/shift uref " + str(self.shift_uref or self.U) if self.shift else ""}
+{"fix shift water rsph/shift uref " + str(self.shift_speed) if self.shift else ""}
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}
 {f"fix bal all balance {int(self.balance)} 1.05 rcb weight neigh 1.0" if self.balance else ""}
