@@ -148,7 +148,13 @@ def main(argv=None):
     # P16 (0.8 m; the root then nears the leading edge at 1 m, where the jet leaves the plate)
     q = 0.5 * RHO * (U ** 2 + V ** 2)
     keep = (s >= 0.15) & (s <= NAMED["P16"] + 1e-9) & (pk > 0.1 * q)
-    up, sd = probes.propagation_speed(s[keep], tp[keep])
+    if keep.sum() >= 3:
+        up, sd = probes.propagation_speed(s[keep], tp[keep])
+    else:   # a run too short for the root to pass three probes: say so, keep what it measured
+        up, sd = np.nan, np.nan
+        print(f"WARN  ditching       the spray root peaked at {int(keep.sum())} probe(s) between s = 0.15 m and "
+              f"P16 by t_end = {t_end*1e3:.2f} ms ({', '.join(f'{x:g}' for x in s[keep]) or 'none'}); U_P needs 3: "
+              f"run longer (--tend) or put the probes closer (--ds)", flush=True)
     # the wetted front (first |p| > 5% of q): ahead of the peak by < 1 ms while the root is sharp
     tw = probes.wet_times(t, P, 0.05 * q)
     kw = keep & np.isfinite(tw)
@@ -162,7 +168,7 @@ def main(argv=None):
     regimes = dict(sharp=dict(s=s[first].tolist(), U_P=fit(first, tp)),
                    ahead=dict(s=s[ahead].tolist(), U_P=fit(ahead, tp), U_P_wet=fit(ahead, tw)))
     last = int(np.nonzero(keep)[0][-1]) if keep.any() else n - 1    # the last probe the root reached
-    cp_last = float(pk[last] / q)
+    cp_last = float(pk[last] / q) if keep.any() else np.nan
     cp_pred = theory.cp_peak_ditching(U, V, up)
     apr = r.get("apr", [])
     nact = [int(apr[2 + 2 * k]) for k in range(a.levels + 1)] if apr else []
@@ -226,9 +232,10 @@ def main(argv=None):
     ax[0].legend(fontsize=7)
     ax[1].plot(tp * 1e3, s, "o", label="peak arrival")
     ax[1].plot(tw * 1e3, s, "x", label=f"wetted (|C_p| > 0.05): {up_wet:.1f} m/s")
-    b = np.polyfit(tp[keep], s[keep], 1)
-    tt = np.linspace(tp[keep].min(), tp[keep].max(), 10)
-    ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s")
+    if np.isfinite(up):
+        b = np.polyfit(tp[keep], s[keep], 1)
+        tt = np.linspace(tp[keep].min(), tp[keep].max(), 10)
+        ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s")
     for name, m, lab in (("sharp", first, "sharp root"), ("ahead", ahead, "front ahead of the peak")):
         if m.sum() >= 3 and ahead.any():
             bb = np.polyfit(tp[m], s[m], 1)

@@ -24,3 +24,17 @@ def test_refinement_box_translating_through_still_water(tmp_path):
 
 def test_refined_dambreak_front_matches_the_fine_uniform_run(tmp_path):
     assert load("dambreak/apr").main(["--out", str(tmp_path), "--report", ""]) == 0
+
+
+def test_ditching_run_too_short_for_the_root_says_so(tmp_path, capsys):
+    # 60 steps at 50 mm: the root passes no probe from 0.15 m on. The run ends with its record
+    # and a warning that names the fix, not a traceback; U_P is left unmeasured (nan)
+    import json
+    import math
+    assert load("ditching").main(["--levels", "1", "--tend", "0.003", "--out", str(tmp_path),
+                                  "--report", ""]) == 0
+    out = capsys.readouterr().out
+    assert "U_P needs 3" in out and "--tend" in out
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert math.isnan(summary["U_P"]) and math.isnan(summary["cp_last"])
+    assert (tmp_path / "probes.dat").exists() and (tmp_path / "ditching.png").exists()
