@@ -5,7 +5,7 @@ one command so that machine noise hits both alike.
 Reported per case: particle-steps/s, force evaluations/s, pair interactions/s
 (half-list pairs inside the cutoff per second), neighbours per particle,
 memory per particle, and the cost ratio rsph/taitwater per pair interaction
-(per force evaluation; rsph's RK4 step makes 4 of them) and per time step.
+(per force evaluation: the default RK2 step makes 2 of them, RK4 4) and per time step.
 
     python bench.py [--np 1] [--steps2d 200] [--steps3d 60] [--out out/bench.json]
 """
@@ -105,7 +105,7 @@ def case(dim, n, steps, nprocs, scheme, repeat):
              scheme=f"scheme {scheme}" if scheme else "")
     r = best(RSPH.format(massline="", **p), nprocs, repeat)
     t = best(TAIT.format(massline=f"mass 1 {p['mass']}", **p), nprocs, repeat)
-    evals = {"rk4": 4, "rk2": 2, "euler": 1}[scheme or "rk4"]
+    evals = {"rk4": 4, "rk2": 2, "euler": 1}[scheme or "rk2"]
     out = {}
     for name, res, ne in (("rsph", r, evals), ("taitwater", t, 1)):
         step_s = res["loop"] / res["steps"]

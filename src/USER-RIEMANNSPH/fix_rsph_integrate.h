@@ -2,7 +2,7 @@
    riemannsph: fix rsph/integrate
    Owns the per-type stiffened EOS and the wall types, adds gravity, and
    advances {x, V, m, m v} with an explicit Runge-Kutta scheme (classical
-   RK4 by default, RK2 Heun or forward Euler on request). Stage 1 uses the
+   RK2 Heun by default, RK4 or forward Euler on request). Stage 1 uses the
    rates of LAMMPS's own force evaluation; the other stages re-run the pair
    style inside final_integrate on the same neighbour list. The time step
    follows the acoustic CFL condition dt = cfl * min R_i/(c_i + |v_i|).
