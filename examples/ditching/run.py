@@ -67,7 +67,7 @@ def main(argv=None):
     ap.add_argument("--walldiv", default="mirror", choices=("mirror", "body"),
                     help="pair rsph walldiv: the plate in div v0 as the water's mirror image (default) "
                          "or with its own velocity (body: the runs before 2026-12-14)")
-    ap.add_argument("--cfl", type=float, default=0.375, help="fix rsph/integrate cfl (time step / (R/c))")
+    ap.add_argument("--cfl", type=float, default=0.375, help="fix rsph/integrate cfl (time step / (R/(c + |v|)))")
     ap.add_argument("--skin", type=float, default=0.3, help="neighbour skin in finest spacings")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
     ap.add_argument("--width", type=float, default=20.0)

@@ -7,7 +7,7 @@ import os
 from pathlib import Path
 
 STYLES = (("atom", "rsph"), ("pair", "rsph"), ("fix", "rsph/integrate"),
-          ("fix", "rsph/shift"), ("fix", "rsph/body"), ("fix", "rsph/probe"),
+          ("fix", "rsph/shift"), ("fix", "rsph/body"), ("fix", "rsph/probe"), ("fix", "rsph/apr"),
           ("compute", "rsph/atom"))
 
 

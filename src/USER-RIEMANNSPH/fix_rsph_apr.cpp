@@ -29,6 +29,7 @@ FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
     count_delete(0)
 {
   dim = domain->dimension;
+  std::vector<char> given;    // which box levels the command gave
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -59,7 +60,8 @@ FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
         utils::missing_cmd_args(FLERR, "fix rsph/apr box", error);
       const int l = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (l < 1) error->all(FLERR, "fix rsph/apr: box levels start at 1 (level 0 is everywhere), got {}", l);
-      if ((int) boxes.size() <= l) boxes.resize(l + 1);
+      if ((int) boxes.size() <= l) boxes.resize(l + 1), given.resize(l + 1, 0);
+      given[l] = 1;
       Box &b = boxes[l];
       b.bodyid.clear();
       b.body = nullptr;
@@ -90,6 +92,9 @@ FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
   if ((int) boxes.size() != nlevel)
     error->all(FLERR, "fix rsph/apr: {} levels need boxes 1..{}, got {} box(es)", nlevel, nlevel - 1,
                (int) boxes.size() - 1);
+  for (int l = 1; l < nlevel; l++)
+    if (!given[l]) error->all(FLERR, "fix rsph/apr: {} levels need boxes 1..{}, box {} is missing", nlevel,
+                              nlevel - 1, l);
   tlevel.assign(atom->ntypes + 1, -1);
   for (int l = 0; l < nlevel; l++) {
     if (tlevel[types[l]] >= 0)

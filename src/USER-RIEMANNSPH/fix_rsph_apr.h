@@ -5,13 +5,15 @@
    (one atom type per level), each box fixed, moving with a constant
    velocity, or riding on a fix rsph/body.
    * A level-l particle exists inside box l plus its buffer (width
-     'buffer' x the kernel radius of level l-1, around box l).
+     'buffer' x the kernel radius of level l-1, plus one of level l,
+     around box l).
    * It is active inside box l and outside box l+1; elsewhere (in its
      buffer, or inside the finer box) it is passive: pair rsph does not
      pair levels, so that every level is its own SPH system, and a passive
      particle takes rho and v from a Shepard interpolation of the active
      particles (of any level) around it and moves with that velocity.
-   * A mother entering the buffer of box l+1 splits into 2^d daughters
+   * A mother entering box l+1 plus its buffer, less one fine spacing,
+     splits into 2^d daughters
      (square/cube at +-dx_{l+1}/2, each V/2^d, same rho and v); it stays
      and turns passive inside box l+1, and active again when it leaves
      (derefinement). Daughters leaving box l+1 plus buffer are deleted.

@@ -1,8 +1,9 @@
 /* -*- c++ -*- ----------------------------------------------------------
    riemannsph: fix rsph/body
    A rigid body made of wall (boundary) particles moving with a prescribed
-   velocity (constants or equal-style variables, evaluated at the start of
-   each step). fix rsph/integrate places the body at every Runge-Kutta stage
+   velocity (constants or equal-style variables, evaluated once per step
+   at its end time t_{n+1}: the body moves with constant acceleration
+   over the step). fix rsph/integrate places the body at every Runge-Kutta stage
    time, so fluid and body stay synchronous; pair rsph applies the wall
    Riemann condition with the body velocity. Output: the hydrodynamic force
    and moment on the body (about its moving reference point) at the start

@@ -104,6 +104,7 @@ FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "dtmax") {
       need(1);
       dtmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dtmax < 0.0) error->all(FLERR, "fix rsph/integrate: dtmax must be >= 0 (0: no bound), got {}", dtmax);
       iarg += 2;
     } else
       error->all(FLERR,

@@ -1,8 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    riemannsph: fix rsph/integrate
    Owns the per-type stiffened EOS and the wall types, adds gravity, and
-   advances {x, V, m, m v} with an explicit Runge-Kutta scheme (classical
-   RK2 Heun by default, RK4 or forward Euler on request). Stage 1 uses the
+   advances {x, V, m, m v} with an explicit Runge-Kutta scheme (RK2 Heun
+   by default, classical RK4 or forward Euler on request). Stage 1 uses the
    rates of LAMMPS's own force evaluation; the other stages re-run the pair
    style inside final_integrate on the same neighbour list. The time step
    follows the acoustic CFL condition dt = cfl * min R_i/(c_i + |v_i|).

@@ -3,10 +3,12 @@
    Pressure probes on the wetted face of a body, as a sensor sees them.
    The face is given in the body frame at the first run (an edge point, the
    unit tangent along the face, the unit normal into the fluid); probes sit
-   at distances s (2D) or (s, w) (3D) from the edge and move with the body.
+   at s along the face from the edge point (the edge's middle in 3D) and,
+   in 3D, at a signed offset w across it; they move with the body.
    The pressure is the Shepard interpolation of the fluid particles'
-   pressure at the face point, sum p_j W_j V_j / sum W_j V_j (the wall
-   particles only fix the kernel support, so the face value is the fluid's);
+   pressure at the face point, sum p_j W_j V_j / sum W_j V_j over the
+   active fluid particles (walls and passive particles left out, so the
+   face value is the fluid's);
    with a sensor diameter it is also averaged over the sensor (segment in
    2D, disc in 3D). Samples are taken every N steps or at a given rate,
    optionally also through a trailing moving average of a target rate, and

@@ -31,7 +31,7 @@ FixRsphShift::FixRsphShift(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 2 > narg)
       utils::missing_cmd_args(FLERR, std::string("fix rsph/shift ") + arg[iarg], error);
     const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (strcmp(arg[iarg], "mach") == 0) mach = val, uref = -1.0;
+    if (strcmp(arg[iarg], "mach") == 0) mach = val;    // uref, if given, still wins
     else if (strcmp(arg[iarg], "uref") == 0) uref = val;
     else if (strcmp(arg[iarg], "cap") == 0) cap = val;
     else if (strcmp(arg[iarg], "surface") == 0) lam_surface = val;

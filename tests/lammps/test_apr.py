@@ -193,6 +193,7 @@ fix int all rsph/integrate eos 1 1000 10 7 0 eos 3 1000 10 7 0 wall 2
     ("fix a all rsph/apr types 1 3 box 1 0.5 0.2 0 1", "hi <= lo"),
     ("fix a all rsph/apr types 1 3 box 1 0 1 0 1 nonsense", "unknown keyword"),
     ("fix a all rsph/apr types 1 9 box 1 0 1 0 1", "does not exist"),
+    ("fix a all rsph/apr types 1 3 4 box 2 0 1 0 1", "box 1 is missing"),
 ])
 def test_bad_apr_syntax(cmd, word):
     assert word in error_of(cmd, pre=BASE)

@@ -59,6 +59,12 @@ def test_non_positive_eos(args, word):
     assert word in msg
 
 
+def test_negative_dtmax():
+    msg = error_of("pair_style rsph\npair_coeff * * 0.01\n"
+                   "fix int all rsph/integrate eos 1 1000 20 7 0 dtmax -1e-5\n")
+    assert "dtmax must be >= 0" in msg
+
+
 def test_missing_eos_for_a_type():
     msg = error_of("pair_style rsph\npair_coeff * * 0.01\nfix int all rsph/integrate\nrun 0\n")
     assert "atom type 1 has no EOS" in msg

@@ -81,3 +81,17 @@ def test_shifting_keeps_the_free_surface():
     assert abs(bot_shift - bot_plain) < 0.2 * 0.01, (bot_plain, bot_shift)
     # and the shift was active in the bulk
     assert np.abs(shifted["x"][:, 1] - plain["x"][:, 1]).max() > 1e-4    # y: x wraps around
+
+
+def test_uref_overrides_mach_in_either_order():
+    def run(args):
+        L = open_lammps()
+        periodic_box(L, n=12, jitter=0.25, vel=1.0)
+        L.command(f"fix shift all rsph/shift {args}")
+        L.command("run 40")
+        s = state(L)
+        L.close()
+        return s
+    a, b, m = run("uref 0.5 mach 0.3"), run("mach 0.3 uref 0.5"), run("mach 0.3")
+    assert np.array_equal(a["x"], b["x"])
+    assert np.abs(a["x"] - m["x"]).max() > 1e-9      # and uref does change the shift
