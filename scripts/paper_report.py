@@ -218,14 +218,23 @@ def main(argv):
     return 0
 
 
+def s_sharp(c):
+    """the farthest probe up_sharp uses: the last of the sharp-root phase, else the last reached"""
+    r = c.get("regimes", {})
+    if r.get("ahead", {}).get("s") and r.get("sharp", {}).get("s"):
+        return max(r["sharp"]["s"])
+    return c["s_last"]
+
+
 def one_per_level(runs):
     """the runs of a convergence series, one per level: of the runs of a level (the same case on
-    1 and 2 ranks, say), the one reaching the farthest probe, and of those the cheapest, since a
-    run sharing the cores only costs more"""
+    1 and 2 ranks, or to two lengths), the one whose sharp-root U_P reaches the farthest probe, and
+    of those the cheapest, since probes past the regime change and a run sharing the cores only
+    cost more"""
     best = {}
     for c in runs:
         k = c["levels"]
-        if k not in best or (-c["s_last"], cost(c)) < (-best[k]["s_last"], cost(best[k])):
+        if k not in best or (-s_sharp(c), cost(c)) < (-s_sharp(best[k]), cost(best[k])):
             best[k] = c
     return [best[k] for k in sorted(best)]
 

@@ -85,10 +85,24 @@ def test_sensitivity_runs_are_named_and_kept_out_of_the_convergence_series():
 def test_convergence_series_keeps_one_run_per_level_the_farthest_then_the_cheapest():
     a = ditching_case(levels=4)
     b = dict(a, nprocs=2, wall=4.0)               # the same case on 2 ranks: 8 core-s against 10
-    far = dict(a, s_last=0.5, wall=50.0)          # a longer row wins whatever it cost
+    far = dict(ditching_case(levels=4, s_change=9.0), s_last=0.5, wall=50.0)   # a longer sharp root
+    #                                                   wins whatever it cost
     for c in (a, b):
         c["s_last"] = 0.3
     five = dict(ditching_case(levels=5), s_last=0.3)
     got = paper_report.one_per_level([a, five, b])
     assert [c["levels"] for c in got] == [4, 5] and got[0] is b
     assert paper_report.one_per_level([a, far, b])[0] is far
+
+
+def test_convergence_series_ignores_probes_past_the_regime_change():
+    # two 10 deg runs whose root changes regime at 0.25 m: the longer one costs more and its
+    # sharp-root U_P uses the same probes, so the shorter one stands for the level
+    short = dict(ditching_case(levels=5, s_change=0.25), wall=10.0)
+    long = dict(ditching_case(levels=5, s_change=0.25), wall=20.0)
+    short["s_last"], long["s_last"] = 0.3, 0.5
+    assert paper_report.s_sharp(long) < long["s_last"]
+    assert paper_report.one_per_level([long, short])[0] is short
+    sharp_only = dict(ditching_case(levels=5, s_change=9.0), wall=30.0, s_last=0.5)   # no regime change
+    assert paper_report.s_sharp(sharp_only) == 0.5
+    assert paper_report.one_per_level([short, sharp_only])[0] is sharp_only
