@@ -20,6 +20,7 @@
 #   (2026-12-14, the current code, 2 ranks alone: 10 and 4 deg deep 4 levels 7.6, 7.1 min; 4 deg deep
 #   6 levels 50 min; this machine ran about 30% slower that day than on the
 #   days of the times above: the 254-step 6-level 4 deg test of commit 24245ff took 71.5 s, not 55.1)
+#   (2026-12-15, 2 ranks alone: 10 deg deep 5 levels 25 min, 4 deg deep 5 levels 22 min)
 #   (every ditching case above separates the water from the plate at 1 bar of tension, run.py's
 #   default; 1 rank, shared: 10 deg 3, 4, 5 levels 4, 6, 24 min; deep 4, 5 levels 8, 32 min;
 #   4 deg deep 4 levels 7 min)
