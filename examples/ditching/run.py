@@ -122,7 +122,7 @@ def main(argv=None):
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
         print(f"      running {a.dim}D ditching at {a.alpha:g} deg, {a.levels} levels (dx_min = {dx*1e3:.4g} mm), "
-              f"t_end = {t_end*1e3:.1f} ms (progress: tail -f {out / 'log.lammps'})", flush=True)
+              f"t_end = {t_end*1e3:.1f} ms (progress: tail -f {out / 'log.lammps'}, column v_percent: % of t_end)", flush=True)
     if a.analyse_only:
         r = json.loads((out / "run.json").read_text())
         wall = r.pop("wall_s")

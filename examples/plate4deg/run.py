@@ -58,7 +58,7 @@ def main(argv=None):
     if root:
         print(f"      running the 4 deg plate{' (symmetric)' if a.symmetric else ''}, dx = {a.dx} m"
               f"{f' ({a.levels} levels of refinement)' if a.levels else ''} "
-              f"(progress: tail -f {out / 'log.lammps'})", flush=True)
+              f"(progress: tail -f {out / 'log.lammps'}, column v_percent: % of t_end)", flush=True)
     t0 = time.perf_counter()
     r = sc.run(comm=comm)
     wall = time.perf_counter() - t0

@@ -317,10 +317,11 @@ fix body plate rsph/body vel {self.Uh} {-self.U} 0
 fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {pfile}
 compute st water rsph/atom
 {self.pmax_commands(out)}
-thermo_style custom step time dt atoms f_body[2] f_int[1] cpu
+variable tnow equal time
+variable percent equal 100*time/{self.end_time()}
+thermo_style custom step time v_percent dt atoms f_body[2] f_int[1] cpu
 thermo 100
 thermo_modify flush yes
-variable tnow equal time
 fix stop all halt 1 v_tnow >= {self.end_time()} error continue
 """)
         if self.restart_every > 0:

@@ -1,4 +1,6 @@
 """The validated examples at reduced size: they fail if the physics breaks."""
+import pytest
+
 from riemannsph.runner import load_example as load
 
 
@@ -27,14 +29,28 @@ def test_refined_dambreak_front_matches_the_fine_uniform_run(tmp_path):
 
 
 def test_ditching_run_too_short_for_the_root_says_so(tmp_path, capsys):
-    # 60 steps at 50 mm: the root passes no probe from 0.15 m on. The run ends with its record
-    # and a warning that names the fix, not a traceback; U_P is left unmeasured (nan)
+    # 110 steps at 50 mm, probes 0.1 m apart: the root peaks at one probe from 0.15 m on (0.2 m). The run ends with
+    # its record and a warning that names the fix, not a traceback; U_P is left unmeasured (nan)
     import json
     import math
-    assert load("ditching").main(["--levels", "1", "--tend", "0.003", "--out", str(tmp_path),
+    assert load("ditching").main(["--levels", "1", "--tend", "0.0055", "--ds", "0.1", "--out", str(tmp_path),
                                   "--report", ""]) == 0
     out = capsys.readouterr().out
     assert "U_P needs 3" in out and "--tend" in out
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert math.isnan(summary["U_P"]) and math.isnan(summary["cp_last"])
+    assert math.isnan(summary["U_P"]) and summary["s_last"] == 0.2    # the one probe reached
+    assert summary["cp_last"] == pytest.approx(summary["peaks"][1] / (0.5 * 1000 * (40 ** 2 + 1.5 ** 2)))
     assert (tmp_path / "probes.dat").exists() and (tmp_path / "ditching.png").exists()
+    # progress in the log: the percentage of t_end (thermo every 100 steps; fix halt ends the run
+    # between two rows)
+    lines = (tmp_path / "log.lammps").read_text().splitlines()
+    head = max(i for i, ln in enumerate(lines) if "v_percent" in ln.split())
+    col = lines[head].split().index("v_percent")
+    rows = [ln.split() for ln in lines[head + 1:]]
+    rows = [r for r in rows[:next(i for i, r in enumerate(rows) if r and r[0] == "Loop")]
+            if r and r[0].isdigit()]      # not the halt fix's message
+    tcol = lines[head].split().index("Time")
+    assert [int(r[0]) for r in rows] == [0, 100]
+    for r in rows:
+        assert float(r[col]) == pytest.approx(100 * float(r[tcol]) / 0.0055, rel=1e-6, abs=1e-9)
+    assert 85.0 < float(rows[-1][col]) < 100.0
