@@ -68,8 +68,8 @@ def up_sharp(c):
         return c["U_P"]
     if np.isfinite(r["sharp"]["U_P"][0]):
         return r["sharp"]["U_P"][0]
-    sharp = r["sharp"]["s"]
-    return up_window(c, EARLY[10.0][0], max(sharp)) if sharp else np.nan
+    end = s_sharp(c)
+    return up_window(c, EARLY[10.0][0], end) if end > 0 else np.nan
 
 
 def cost(c):
@@ -219,10 +219,11 @@ def main(argv):
 
 
 def s_sharp(c):
-    """the farthest probe up_sharp uses: the last of the sharp-root phase, else the last reached"""
+    """the farthest probe up_sharp uses: with a regime change, the last of the sharp-root phase
+    (0 if none), else the last probe reached"""
     r = c.get("regimes", {})
-    if r.get("ahead", {}).get("s") and r.get("sharp", {}).get("s"):
-        return max(r["sharp"]["s"])
+    if r.get("ahead", {}).get("s"):
+        return max(r["sharp"]["s"], default=0.0)
     return c["s_last"]
 
 

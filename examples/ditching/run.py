@@ -148,17 +148,15 @@ def main(argv=None):
     # P16 (0.8 m; the root then nears the leading edge at 1 m, where the jet leaves the plate)
     q = 0.5 * RHO * (U ** 2 + V ** 2)
     keep = (s >= 0.15) & (s <= NAMED["P16"] + 1e-9) & (pk > 0.1 * q)
-    if keep.sum() >= 3:
-        up, sd = probes.propagation_speed(s[keep], tp[keep])
-    else:   # a run too short for the root to pass three probes: say so, keep what it measured
-        up, sd = np.nan, np.nan
+    fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
+    up, sd = fit(keep, tp)
+    if not np.isfinite(up):   # a run too short for the root to pass three probes: say so, keep the record
         print(f"WARN  ditching       the spray root peaked at {int(keep.sum())} probe(s) between s = 0.15 m and "
               f"P16 by t_end = {t_end*1e3:.2f} ms ({', '.join(f'{x:g}' for x in s[keep]) or 'none'}); U_P needs 3: "
               f"run longer (--tend) or put the probes closer (--ds)", flush=True)
     # the wetted front (first |p| > 5% of q): ahead of the peak by < 1 ms while the root is sharp
     tw = probes.wet_times(t, P, 0.05 * q)
     kw = keep & np.isfinite(tw)
-    fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
     up_wet, sd_wet = fit(kw, tw)
     local = dict(peak=probes.local_speeds(s[keep], tp[keep], 3), wet=probes.local_speeds(s[kw], tw[kw], 3))
     # two regimes seen at 5 and 6 levels: first the peak arrives with the wetting (a sharp root);
