@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
-from riemannsph.probes import propagation_speed  # noqa: E402
+from riemannsph.probes import LATE_SKIP_DX, past_transition, propagation_speed  # noqa: E402
 
 REF_VERTICAL = 117.0                     # seed Table 1, SPH, Ma = 0.01
 REF_DITCH = {10.0: 23.9, 4.0: 41.7}      # seed section 4.4, 2D SPH
@@ -72,6 +72,31 @@ def up_sharp(c):
     return up_window(c, EARLY[10.0][0], end) if end > 0 else np.nan
 
 
+def s_late(c):
+    """the probes of the later phase past its change (run.py's regimes['late']; summaries written
+    before it record the later phase only, and the same rule picks them here)"""
+    r = c.get("regimes", {})
+    if "late" in r:
+        return list(r["late"]["s"])
+    s = np.array(c["probes"], float)
+    ahead = np.isin(np.round(s, 6), np.round(r.get("ahead", {}).get("s", []), 6))
+    return s[past_transition(s, ahead, LATE_SKIP_DX * c["dx_min"])].tolist()
+
+
+def up_late(c):
+    """U_P of the later phase past its change (nan with fewer than 3 probes there)"""
+    s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
+    m = np.isin(np.round(s, 6), np.round(s_late(c), 6)) & np.isfinite(t)
+    return propagation_speed(s[m], t[m])[0] if m.sum() >= 3 else np.nan
+
+
+def up_settled(c):
+    """U_P of the phase a run ends in: past the change where 3 probes lie there, else the
+    sharp-root phase (the whole fit where there is one phase)"""
+    u = up_late(c)
+    return u if np.isfinite(u) else up_sharp(c)
+
+
 def cost(c):
     """core-seconds (run time x ranks): 1- and 2-rank runs on one axis"""
     return c["wall"] * c.get("nprocs", 1)
@@ -107,14 +132,15 @@ def walldiv(c):
     return c.get("walldiv", "body")
 
 
-# pair rsph's limiter and the ditching run's shifting speed (its vertical speed V); runs before
-# 2026-12-14 record neither and used these
-DEFAULT_SCHEME = dict(limiter="minmod", shift_uref=1.5)
+# pair rsph's limiter and dissipation and the ditching run's shifting speed (its vertical speed V); runs before
+# 2026-12-14 record neither and used these (nor the dissipation, before 2026-12-15)
+DEFAULT_SCHEME = dict(limiter="minmod", shift_uref=1.5, dissipation="acoustic")
 
 
 def scheme_changes(c):
     """the scheme settings of a run that differ from DEFAULT_SCHEME, in words"""
-    words = dict(limiter=lambda v: f"limiter {v}", shift_uref=lambda v: f"shift uref {v:g} m/s")
+    words = dict(limiter=lambda v: f"limiter {v}", shift_uref=lambda v: f"shift uref {v:g} m/s",
+                 dissipation=lambda v: f"dissipation {v}")
     return [words[k](c[k]) for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
 
 
@@ -164,19 +190,22 @@ def main(argv):
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
                   "ranks | steps | run time (s) | particle-steps/s | U_P (m/s) | error vs seed SPH | U_P sharp root | "
+                  "U_P past the regime change | "
                   "U_P early (10 deg 0.1-0.2 m, 4 deg 0.15-0.2 m) | "
                   "C_p last probe | (U+U_P)^2/(U^2+V^2) | boxes, separation, walldiv |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
             uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
             ref = REF_DITCH.get(c["alpha"], np.nan)
             early = f"{up_early(c):.2f}" if np.isfinite(up_early(c)) else "-"
+            late = (f"{up_late(c):.2f} ({min(s_late(c)):g}-{max(s_late(c)):g} m)" if np.isfinite(up_late(c))
+                    else "-")
             lines.append(f"| {d}D | {c['alpha']:g} | {dx0(c)*1e3:.0f} | {c['levels']} | {c['dx_min']*1e3:.4g} | "
                          f"{c.get('s_last', c['probes'][-1]):g} | {c['natoms']} | "
                          f"{uni:.3g} | {uni / c['natoms']:.0f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
                          f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
-                         f"{up_sharp(c):.2f} | {early} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {setup_name(c)} |")
+                         f"{up_sharp(c):.2f} | {late} | {early} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {setup_name(c)} |")
         lines.append("")
     (outd / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -215,6 +244,7 @@ def main(argv):
     fig.savefig(outd / "error_vs_runtime.png", dpi=110)
     print(f"plot: {outd / 'error_vs_runtime.png'}")
     plot_current(vert, dit, outd / "error_vs_runtime_current.png", plt)
+    plot_resolution(dit, outd / "resolution.png", plt)
     return 0
 
 
@@ -227,15 +257,21 @@ def s_sharp(c):
     return c["s_last"]
 
 
+def s_settled(c):
+    """the farthest probe up_settled uses"""
+    return max(s_late(c)) if np.isfinite(up_late(c)) else s_sharp(c)
+
+
 def one_per_level(runs):
     """the runs of a convergence series, one per level: of the runs of a level (the same case on
-    1 and 2 ranks, or to two lengths), the one whose sharp-root U_P reaches the farthest probe, and
-    of those the cheapest, since probes past the regime change and a run sharing the cores only
-    cost more"""
+    1 and 2 ranks, or to two lengths), one with a U_P past the regime change if any has it, then
+    the one whose U_P reaches the farthest probe, and of those the cheapest, since probes that
+    U_P does not use and a run sharing the cores only cost more"""
+    key = lambda c: (not np.isfinite(up_late(c)), -s_settled(c), cost(c))
     best = {}
     for c in runs:
         k = c["levels"]
-        if k not in best or (-s_sharp(c), cost(c)) < (-s_sharp(best[k]), cost(best[k])):
+        if k not in best or key(c) < key(best[k]):
             best[k] = c
     return [best[k] for k in sorted(best)]
 
@@ -254,11 +290,16 @@ def plot_current(vert, dit, path, plt):
                           and layout(c) == DEEP_LAYOUT and default_scheme(c))
         if not s:
             continue
-        e = [abs(up_sharp(c) / REF_DITCH[alpha] - 1) for c in s]
+        e = [abs(up_settled(c) / REF_DITCH[alpha] - 1) for c in s]
         line, = ax.loglog([cost(c) for c in s], e, "^-", label=f"2D ditching {alpha:g} deg: |U_P/{REF_DITCH[alpha]} - 1|, "
-                          "sharp-root phase (from 0.15 m to the regime change or the last probe)")
+                          "the phase the run ends in (past the regime change, else the sharp root)")
         for c, ee in zip(s, e):
-            ax.annotate(f"{c['levels']} lev", (cost(c), ee), fontsize=8)
+            ax.annotate(f"{c['levels']} lev" + (" (past the change)" if np.isfinite(up_late(c)) else ""),
+                        (cost(c), ee), fontsize=8)
+        es = [abs(up_sharp(c) / REF_DITCH[alpha] - 1) for c in s]
+        if es != e:
+            ax.loglog([cost(c) for c in s], es, "^:", color=line.get_color(), mfc="none",
+                      label="  the same, sharp-root phase only (from 0.15 m to the regime change)")
         # the same probes for every level (10 deg: the window 6 levels leaves before its regime
         # change; 4 deg: the one 8 levels reaches)
         w = [(cost(c), abs(up_early(c) / REF_DITCH[alpha] - 1)) for c in s if np.isfinite(up_early(c))]
@@ -272,6 +313,72 @@ def plot_current(vert, dit, path, plt):
     ax.set_title("walldiv mirror; ditching with separation 1 bar and boxes 8 R deep", fontsize=9)
     ax.legend(fontsize=7, loc="center")          # the middle of the log axis stays empty
     ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"plot: {path}")
+
+
+Q_DITCH = 0.5 * 1000.0 * (40.0 ** 2 + 1.5 ** 2)     # eq. 6's dynamic pressure [Pa]
+POT_DITCH = {10.0: 23.6, 4.0: 47.3}                  # 2D potential flow [19], via the seed
+
+
+def along_root(c):
+    """the root's passage in units of the run's own dx_min: for each probe past the first
+    contact's transient (s >= 0.15 m, peak above 0.1 q, the fit's probes in run.py), s/dx_min,
+    the local peak speed (secant between its two neighbours, nan at the ends), C_p of its peak
+    and whether its wetted front ran ahead of the peak (run.py's second regime)"""
+    s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
+    pk = np.array(c["peaks"], float) / Q_DITCH
+    tw = np.array(c.get("wet_times", [np.nan] * len(s)), float)
+    m = (s >= 0.15 - 1e-9) & (s <= 0.8 + 1e-9) & (pk > 0.1) & np.isfinite(t)
+    s, t, pk, tw = s[m], t[m], pk[m], tw[m]
+    u = np.full(len(s), np.nan)
+    u[1:-1] = (s[2:] - s[:-2]) / (t[2:] - t[:-2])
+    ahead = np.isin(np.round(s, 6), np.round(c.get("regimes", {}).get("ahead", {}).get("s", []), 6))
+    # the wetted front's lead over the peak, in dx_min at the seed's U_P
+    lead = (t - tw) * REF_DITCH.get(c["alpha"], 20.0) / c["dx_min"]
+    return s / c["dx_min"], u, pk, ahead, lead
+
+
+def plot_resolution(dit, path, plt):
+    """local peak speed and peak C_p along the plate against s/dx_min, every 2D run of the scheme
+    as it stands: the flow from the trailing edge's first contact is self-similar (no length scale
+    while gravity and the plate's far edge do not matter), so what changes at a fixed s/dx_min
+    across levels is set by the resolution, not by the physics"""
+    runs = [c for c in dit if c.get("dim", 2) == 2 and "peaks" in c and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
+            and separation(c) >= 0 and layout(c) == DEEP_LAYOUT and default_scheme(c)]
+    alphas = sorted({c["alpha"] for c in runs if c["alpha"] in REF_DITCH}, reverse=True)
+    if not alphas:
+        return
+    fig, ax = plt.subplots(3, len(alphas), figsize=(6 * len(alphas), 10), squeeze=False, sharex="col")
+    for j, alpha in enumerate(alphas):
+        series = sorted((c for c in runs if c["alpha"] == alpha), key=lambda c: (c["levels"], -c["probes"][-1]))
+        seen = set()
+        for c in series:
+            if c["levels"] in seen:       # one run per level: the longest
+                continue
+            seen.add(c["levels"])
+            x, u, pk, ahead, lead = along_root(c)
+            col = f"C{c['levels'] % 10}"
+            lab = f"{c['levels']} levels ({c['dx_min'] * 1e3:.4g} mm)"
+            for row, y in ((0, u), (1, pk), (2, lead)):
+                ax[row, j].plot(x, y, "-", color=col, lw=0.8)
+                ax[row, j].plot(x[~ahead], y[~ahead], "o", color=col, label=lab if row == 0 else None)
+                ax[row, j].plot(x[ahead], y[ahead], "o", color=col, mfc="none",
+                                label="  wetted front ahead of the peak" if row == 0 and ahead.any() else None)
+        for ref, ls, name in ((REF_DITCH[alpha], "--", "seed SPH"), (POT_DITCH[alpha], ":", "potential flow")):
+            ax[0, j].axhline(ref, color="k", ls=ls, lw=0.8, label=f"{name} {ref} m/s")
+            cp = (40.0 + ref) ** 2 / (40.0 ** 2 + 1.5 ** 2)
+            ax[1, j].axhline(cp, color="k", ls=ls, lw=0.8, label=f"(U+U_P)^2/(U^2+V^2) at {name}'s U_P: {cp:.2f}")
+        ax[0, j].set_title(f"2D ditching {alpha:g} deg", fontsize=10)
+        ax[0, j].set_ylabel("local peak speed [m/s] (secant over 0.1 m)")
+        ax[1, j].set_ylabel("C_p of the peak (3.8 mm sensor)")
+        ax[2, j].set_ylabel(f"lead of the wetted front [dx_min at {REF_DITCH[alpha]} m/s]")
+        ax[2, j].set_xlabel("s / dx_min (wetted length in finest spacings)")
+        for row in range(3):
+            if row < 2:
+                ax[row, j].legend(fontsize=7)
+            ax[row, j].grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"plot: {path}")

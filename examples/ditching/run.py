@@ -67,6 +67,8 @@ def main(argv=None):
     ap.add_argument("--walldiv", default="mirror", choices=("mirror", "body"),
                     help="pair rsph walldiv: the plate in div v0 as the water's mirror image (default) "
                          "or with its own velocity (body: the runs before 2026-12-14)")
+    ap.add_argument("--dissipation", default="", choices=("", "acoustic", "limited"),
+                    help="pair rsph dissipation: acoustic (default) or limited (Zhang, Hu & Adams 2017)")
     ap.add_argument("--cfl", type=float, default=0.375, help="fix rsph/integrate cfl (time step / (R/(c + |v|)))")
     ap.add_argument("--skin", type=float, default=0.3, help="neighbour skin in finest spacings")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
@@ -117,7 +119,7 @@ def main(argv=None):
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
                     box_nest=a.nest, box_margin=a.margin, box_below=a.below, shift_uref=a.uref,
-                    limiter=a.limiter, separation=a.separation, walldiv=a.walldiv, cfl=a.cfl, skin=a.skin,
+                    limiter=a.limiter, separation=a.separation, walldiv=a.walldiv, dissipation=a.dissipation, cfl=a.cfl, skin=a.skin,
                     restart_every=a.restart_every, resume=resume,
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:
@@ -163,8 +165,18 @@ def main(argv=None):
     # from a wetted length of about 160 dx_min on, the wetted front runs about 30 dx_min ahead
     # of a broader peak. A probe is in the second regime when the peak lags by > 10 dx_min at 20 m/s.
     first, ahead = probes.root_regimes(s, tp, tw, keep, lag=10 * dx / 20.0)
+    late = probes.past_transition(s, ahead, probes.LATE_SKIP_DX * dx)
     regimes = dict(sharp=dict(s=s[first].tolist(), U_P=fit(first, tp)),
-                   ahead=dict(s=s[ahead].tolist(), U_P=fit(ahead, tp), U_P_wet=fit(ahead, tw)))
+                   ahead=dict(s=s[ahead].tolist(), U_P=fit(ahead, tp), U_P_wet=fit(ahead, tw)),
+                   late=dict(s=s[late].tolist(), U_P=fit(late, tp)))
+    # U_P is that of the phase the run ends in: past the regime change where three probes lie
+    # there, else the sharp root (a fit over both phases mixes two speeds), else the whole row
+    phase, used = "whole row", keep
+    if np.isfinite(regimes["late"]["U_P"][0]):
+        phase, used = "past the regime change", late
+    elif ahead.any() and np.isfinite(regimes["sharp"]["U_P"][0]):
+        phase, used = "sharp root", first
+    up, sd = fit(used, tp)
     last = int(np.nonzero(keep)[0][-1]) if keep.any() else n - 1    # the last probe the root reached
     cp_last = float(pk[last] / q) if keep.any() else np.nan
     cp_pred = theory.cp_peak_ditching(U, V, up)
@@ -181,12 +193,12 @@ def main(argv=None):
               **common),
     ]
     # the seed's target needs its resolution (6 levels at 10 deg, 8 at 4 deg); coarser runs report
-    target = Check("ditching", f"U_P {a.alpha:g} deg [m/s] (fit +- {sd:.2f})", up, ref["sph"], a.tol, "rel",
+    target = Check("ditching", f"U_P {a.alpha:g} deg [m/s] ({phase}, fit +- {sd:.2f})", up, ref["sph"], a.tol, "rel",
                    note=f"potential flow {ref['pot']}", **common)
     if a.dim == 2 and a.levels >= (6 if a.alpha >= 10 else 8):
         checks.append(target)
     else:
-        print(f"INFO  ditching       U_P = {up:.2f} +- {sd:.2f} m/s at {a.levels} levels (seed SPH {ref['sph']} "
+        print(f"INFO  ditching       U_P = {up:.2f} +- {sd:.2f} m/s ({phase}) at {a.levels} levels (seed SPH {ref['sph']} "
               f"at {6 if a.alpha >= 10 else 8} levels, potential flow {ref['pot']})", flush=True)
     for c in checks:
         print(c.line(), flush=True)
@@ -197,6 +209,10 @@ def main(argv=None):
               f"{r1['s'][-1] if r1['s'] else 0:g} m: U_P = {r1['U_P'][0]:.2f} +- {r1['U_P'][1]:.2f} m/s; wetted front "
               f"ahead of the peak from s = {r2['s'][0]:g} m: peak U_P = {r2['U_P'][0]:.2f} +- {r2['U_P'][1]:.2f}, "
               f"wetted front {r2['U_P_wet'][0]:.2f} +- {r2['U_P_wet'][1]:.2f} m/s", flush=True)
+        r3 = regimes["late"]
+        print(f"INFO  ditching       past the change (from {probes.LATE_SKIP_DX} dx_min after it, s = "
+              f"{', '.join(f'{x:g}' for x in r3['s']) or 'no probe'} m): peak U_P = {r3['U_P'][0]:.2f} +- "
+              f"{r3['U_P'][1]:.2f} m/s", flush=True)
     print(f"INFO  ditching       wetted front: U_P = {up_wet:.2f} +- {sd_wet:.2f} m/s (same probes); local speeds "
           "over 0.1 m [m/s], peak / wetted front: " +
           ", ".join(f"{a:.2f}-{b:.2f} m {u:.1f}" + next((f" / {v:.1f}" for c, d, v in local["wet"] if c == a), "")
@@ -205,12 +221,13 @@ def main(argv=None):
           f"(U+U_P)^2/(U^2+V^2) = {cp_pred:.2f}; named probes C_p max {named}", flush=True)
     print(f"INFO  ditching       particles: active per level {nact}, passive {npas}; total {r['natoms']} "
           f"(paper: 67,000 at 6 levels, 110,000 at 8)", flush=True)
-    summary = dict(dim=a.dim, alpha=a.alpha, levels=a.levels, dx_min=dx, c0=a.c0, U_P=up, U_P_sd=sd, cp_last=cp_last,
+    summary = dict(dim=a.dim, alpha=a.alpha, levels=a.levels, dx_min=dx, c0=a.c0, U_P=up, U_P_sd=sd, U_P_phase=phase,
+                   cp_last=cp_last,
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
                    box=dict(margin=a.margin, below=a.below, nest=a.nest), separation=a.separation,
-                   walldiv=a.walldiv, cfl=a.cfl, skin=sc.skin, limiter=a.limiter or "minmod", shift_uref=sc.shift_speed,
+                   walldiv=a.walldiv, cfl=a.cfl, skin=sc.skin, limiter=a.limiter or "minmod", dissipation=a.dissipation or "acoustic", shift_uref=sc.shift_speed,
                    peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
 
@@ -231,9 +248,9 @@ def main(argv=None):
     ax[1].plot(tp * 1e3, s, "o", label="peak arrival")
     ax[1].plot(tw * 1e3, s, "x", label=f"wetted (|C_p| > 0.05): {up_wet:.1f} m/s")
     if np.isfinite(up):
-        b = np.polyfit(tp[keep], s[keep], 1)
-        tt = np.linspace(tp[keep].min(), tp[keep].max(), 10)
-        ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s")
+        b = np.polyfit(tp[used], s[used], 1)
+        tt = np.linspace(tp[used].min(), tp[used].max(), 10)
+        ax[1].plot(tt * 1e3, np.polyval(b, tt), "-", label=f"fit U_P = {up:.1f} +- {sd:.1f} m/s ({phase})")
     for name, m, lab in (("sharp", first, "sharp root"), ("ahead", ahead, "front ahead of the peak")):
         if m.sum() >= 3 and ahead.any():
             bb = np.polyfit(tp[m], s[m], 1)

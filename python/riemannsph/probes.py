@@ -64,6 +64,21 @@ def root_regimes(positions, peak_t, wet_t, keep, lag):
     return keep & ~ahead & (s < start), ahead
 
 
+# dx_min from the first probe of the later phase to the first one its fit takes (the change of a
+# ditching root takes about the lag of its wetted front, 30 dx_min, at 5 and 6 levels)
+LATE_SKIP_DX = 32
+
+
+def past_transition(positions, ahead, skip):
+    """The probes of the later phase (mask ahead, from root_regimes) at least 'skip' past its
+    first probe: the peak of the first probes there is still broad and late, as the root changes
+    phase, and their arrival times are not those of a steady root."""
+    s, ahead = np.asarray(positions, float), np.asarray(ahead, bool)
+    if not ahead.any():
+        return ahead.copy()
+    return ahead & (s >= s[ahead].min() + skip - 1e-9)
+
+
 def propagation_speed(positions, arrival_times):
     """U_P by a linear least-squares fit of position against peak arrival time.
     Returns (U_P, standard deviation of U_P from the fit residuals)."""

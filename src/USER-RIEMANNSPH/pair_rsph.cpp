@@ -58,6 +58,7 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   nmax = 0;
   wall_tension = std::numeric_limits<double>::infinity();
   walldiv_mirror = 1;
+  diss_limited = 0;
   pres = csnd = icsq = lambda = nullptr;
   kinvR = kcoef = nullptr;
   acc = grad = gradc = normal = nullptr;
@@ -120,6 +121,7 @@ void PairRsph::settings(int narg, char **arg)
   limiter = Limiter::MINMOD;
   wall_tension = std::numeric_limits<double>::infinity();
   walldiv_mirror = 1;
+  diss_limited = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "support") == 0) {
@@ -148,6 +150,14 @@ void PairRsph::settings(int narg, char **arg)
                    "pair_style rsph: separation (the tension a wall holds, pressure units) must "
                    "be >= 0, got {}", wall_tension);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "dissipation") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph dissipation", error);
+      const std::string w = arg[iarg + 1];
+      if (w == "acoustic") diss_limited = 0;
+      else if (w == "limited") diss_limited = 1;
+      else
+        error->all(FLERR, "pair_style rsph: unknown dissipation '{}' (use acoustic or limited)", w);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "walldiv") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph walldiv", error);
       const std::string w = arg[iarg + 1];
@@ -158,7 +168,7 @@ void PairRsph::settings(int narg, char **arg)
       iarg += 2;
     } else
       error->all(FLERR,
-                 "pair_style rsph: unknown keyword '{}' (known: support, limiter, separation, "
+                 "pair_style rsph: unknown keyword '{}' (known: support, limiter, separation, dissipation, "
                  "walldiv)", arg[iarg]);
   }
 }
@@ -309,12 +319,18 @@ template <int DIM> void PairRsph::dispatch()
   comm->forward_comm(this);
   commstage = COMM_NONE;
 
+  // the limiter in the low bits of LIM, the dissipation limiter in bit 4: both compile-time,
+  // so the default (acoustic) loop carries no work for the option
   const int nw = force->newton_pair;
-  switch (limiter) {
-    case Limiter::MINMOD: nw ? pass2<DIM, 1, 1>() : pass2<DIM, 0, 1>(); break;
-    case Limiter::VANLEER: nw ? pass2<DIM, 1, 2>() : pass2<DIM, 0, 2>(); break;
-    case Limiter::FIRSTORDER: nw ? pass2<DIM, 1, 3>() : pass2<DIM, 0, 3>(); break;
-    default: nw ? pass2<DIM, 1, 0>() : pass2<DIM, 0, 0>(); break;
+  switch (static_cast<int>(limiter) | (diss_limited << 4)) {
+    case 1: nw ? pass2<DIM, 1, 1>() : pass2<DIM, 0, 1>(); break;
+    case 2: nw ? pass2<DIM, 1, 2>() : pass2<DIM, 0, 2>(); break;
+    case 3: nw ? pass2<DIM, 1, 3>() : pass2<DIM, 0, 3>(); break;
+    case 0: nw ? pass2<DIM, 1, 0>() : pass2<DIM, 0, 0>(); break;
+    case 17: nw ? pass2<DIM, 1, 17>() : pass2<DIM, 0, 17>(); break;
+    case 18: nw ? pass2<DIM, 1, 18>() : pass2<DIM, 0, 18>(); break;
+    case 19: nw ? pass2<DIM, 1, 19>() : pass2<DIM, 0, 19>(); break;
+    default: nw ? pass2<DIM, 1, 16>() : pass2<DIM, 0, 16>(); break;
   }
 }
 
@@ -518,7 +534,8 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   const double *grav = fint->gravity;
-  const Limiter lim = static_cast<Limiter>(LIM);
+  const Limiter lim = static_cast<Limiter>(LIM & 15);
+  constexpr bool DLIM = (LIM >> 4) & 1;    // pair_style rsph dissipation limited
   constexpr int NS = Sym<DIM>::N, GW = DIM + NS;
 
   for (int ii = 0; ii < inum; ii++) {
@@ -635,7 +652,9 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
       // linearised EOS at the reconstructed density (no pow in the pair loop)
       const double pL = pi + ci * ci * dL;
       const double pR = pres[j] - cj * cj * dR;
-      const StarState st = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj);
+      // beta = 1 (acoustic) or the dissipation limiter's share
+      const double beta = DLIM ? dissipation_beta(uL, uR, 0.5 * (ci + cj)) : 1.0;
+      const StarState st = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj, beta);
       const double icm2 = 0.5 * (icsq[i] + icsq[j]);
       const double rhoE = 0.5 * (rhoL + rhoR) + (st.p - 0.5 * (pL + pR)) * icm2;
       // v_E: mean tangential velocity, Riemann normal velocity
@@ -824,7 +843,9 @@ void PairRsph::read_restart(FILE *fp)
 
 void PairRsph::write_restart_settings(FILE *fp)
 {
-  int l = static_cast<int>(limiter);
+  // the dissipation flag rides in the limiter's int (bit 4), so restart files written
+  // before the keyword existed still read (as acoustic)
+  int l = static_cast<int>(limiter) | (diss_limited << 4);
   fwrite(&support, sizeof(double), 1, fp);
   fwrite(&l, sizeof(int), 1, fp);
   fwrite(&wall_tension, sizeof(double), 1, fp);
@@ -844,7 +865,8 @@ void PairRsph::read_restart_settings(FILE *fp)
   MPI_Bcast(&support, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&wall_tension, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&l, 1, MPI_INT, 0, world);
-  limiter = static_cast<Limiter>(l);
+  diss_limited = (l >> 4) & 1;
+  limiter = static_cast<Limiter>(l & 15);
 }
 
 double PairRsph::memory_usage()

@@ -9,6 +9,7 @@
 
 #include "rsph_eos.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace RiemannSPH {
@@ -23,6 +24,26 @@ inline StarState acoustic_star(double uL, double pL, double ZL, double uR, doubl
 {
   const double iz = 1.0 / (ZL + ZR);
   return {(ZL * uL + ZR * uR + pL - pR) * iz, (ZR * pL + ZL * pR + ZL * ZR * (uL - uR)) * iz};
+}
+
+// The same with the dissipative term Z_L Z_R (u_L - u_R)/(Z_L + Z_R) of p* scaled by beta:
+// beta = 1 is the acoustic solver above.
+inline StarState acoustic_star(double uL, double pL, double ZL, double uR, double pR, double ZR,
+                               double beta)
+{
+  const double iz = 1.0 / (ZL + ZR);
+  return {(ZL * uL + ZR * uR + pL - pR) * iz, (ZR * pL + ZL * pR + beta * ZL * ZR * (uL - uR)) * iz};
+}
+
+// Dissipation limiter of Zhang, Hu & Adams (JCP 2017, the low-dissipation Riemann solver of
+// SPHinXsys): beta = min(eta max(u_L - u_R, 0) / c, 1). A separating pair (u_L < u_R) gets no
+// dissipation, so p* is not pulled below the mean pressure; an approaching one gets a share
+// that grows with the jump's Mach number up to the full acoustic value. Branch-free.
+constexpr double DISSIPATION_ETA = 3.0;
+inline double dissipation_beta(double uL, double uR, double c)
+{
+  const double b = DISSIPATION_ETA * std::max(uL - uR, 0.0) / c;
+  return b < 1.0 ? b : 1.0;
 }
 
 // Wall (mirror) problem: the fluid state mirrored across a wall moving at uw

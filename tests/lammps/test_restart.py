@@ -44,3 +44,29 @@ def test_data_file_round_trip(tmp_path):
         np.testing.assert_allclose(b[k], a[k], rtol=1e-15, atol=1e-18, err_msg=k)
     # the data file carries rho and V; the mass follows as m = rho V
     np.testing.assert_allclose(b["m"], a["m"], rtol=2e-15)
+
+
+def test_restart_keeps_the_dissipation_limiter(tmp_path):
+    from conftest import periodic_box
+    fix = "fix int all rsph/integrate eos 1 1000 20 7 0"
+    L = open_lammps()
+    periodic_box(L)
+    L.command("pair_style rsph dissipation limited")
+    L.command("pair_coeff * * 0.01")
+    L.command("run 50")
+    L.command(f"write_restart {tmp_path}/p.restart")
+    L.command("run 50")
+    a = state(L)
+    L.close()
+    runs = {}
+    for name, pair in (("restored", ""), ("acoustic", "pair_style rsph\npair_coeff * * 0.01")):
+        L = open_lammps()
+        L.command(f"read_restart {tmp_path}/p.restart")
+        L.commands_string(pair + "\n" + fix)
+        L.command("run 50")
+        runs[name] = state(L)
+        L.close()
+    for k in ("x", "v", "rho", "vol", "m"):
+        np.testing.assert_allclose(runs["restored"][k], a[k], rtol=1e-12, atol=1e-14, err_msg=k)
+    # the flag matters here: the same restart run with the acoustic solver goes elsewhere
+    assert np.abs(runs["acoustic"]["v"] - a["v"]).max() > 1e-6

@@ -106,3 +106,24 @@ def test_convergence_series_ignores_probes_past_the_regime_change():
     sharp_only = dict(ditching_case(levels=5, s_change=9.0), wall=30.0, s_last=0.5)   # no regime change
     assert paper_report.s_sharp(sharp_only) == 0.5
     assert paper_report.one_per_level([short, sharp_only])[0] is sharp_only
+
+
+def test_late_phase_skips_the_change_and_a_run_with_it_stands_for_its_level():
+    # 5 levels (dx_min 3.125 mm): the change at 0.45 m, its first two probes late by 2 ms; past
+    # 32 dx_min (0.1 m) the peak runs at 24 m/s again
+    s = np.round(np.arange(0.05, 0.701, 0.05), 2)
+    t = np.where(s < 0.45, s / 22.0, 0.45 / 22.0 + (s - 0.45) / 24.0) + 1e-3
+    t[(s >= 0.45) & (s < 0.55)] += 2e-3
+    c = dict(ditching_case(levels=5), probes=s.tolist(), peak_times=t.tolist(), wall=20.0, s_last=0.7)
+    c["regimes"] = dict(sharp=dict(s=[x for x in s if 0.15 <= x < 0.45], U_P=[22.0, 0.0]),
+                        ahead=dict(s=[x for x in s if x >= 0.45], U_P=[19.0, 1.0]))
+    assert paper_report.s_late(c) == [0.55, 0.6, 0.65, 0.7]
+    assert abs(paper_report.up_late(c) - 24.0) < 1e-9
+    assert paper_report.up_settled(c) == paper_report.up_late(c)
+    c["regimes"]["late"] = dict(s=[0.6, 0.65, 0.7], U_P=[24.0, 0.0])    # run.py's own list wins
+    assert paper_report.s_late(c) == [0.6, 0.65, 0.7]
+    # a cheaper run of the level that stops before the later phase has no late fit: the long one stands
+    short = dict(c, probes=s[:10].tolist(), peak_times=t[:10].tolist(), wall=10.0, s_last=0.5)
+    short["regimes"] = dict(sharp=c["regimes"]["sharp"], ahead=dict(s=[0.45, 0.5], U_P=[np.nan] * 2))
+    assert np.isnan(paper_report.up_late(short)) and paper_report.up_settled(short) == 22.0
+    assert paper_report.one_per_level([short, c])[0] is c

@@ -97,6 +97,15 @@ def test_root_regimes_split_at_the_first_late_peak():
     assert not ahead.any() and sharp.tolist() == [False, True, True, True, True, True]
 
 
+def test_past_transition_drops_the_first_probes_of_the_later_phase():
+    s = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    ahead = np.array([False, False, True, True, True, True])
+    assert probes.past_transition(s, ahead, 0.1).tolist() == [False, False, False, True, True, True]
+    assert probes.past_transition(s, ahead, 0.15).tolist() == [False, False, False, False, True, True]
+    assert probes.past_transition(s, ahead, 0.0).tolist() == ahead.tolist()
+    assert not probes.past_transition(s, np.zeros(6, bool), 0.1).any()
+
+
 def test_plate_boxes_nest_and_deepen_below():
     from riemannsph.scenes import PlateScene
     kw = dict(L=1.0, alpha=10.0, dx=0.00625, levels=4, width=20.0, edge_x=-8.0)

@@ -140,6 +140,24 @@ TEST(Riemann, AcousticJumpRelations)
   EXPECT_NEAR(m.u, 0.2, 1e-14);
 }
 
+// dissipation limiter: none for a separating pair (p* is the impedance-weighted mean), the full
+// acoustic value once the approach reaches c/eta, proportional below; beta = 1 is acoustic_star
+TEST(Riemann, DissipationLimiter)
+{
+  const double c = 1480.0, ZL = 1.48e6, ZR = 1.5e6, pL = 2e5, pR = 1e5;
+  EXPECT_EQ(dissipation_beta(-0.3, 0.5, c), 0.0);                          // separating
+  EXPECT_EQ(dissipation_beta(0.5, 0.5, c), 0.0);
+  EXPECT_NEAR(dissipation_beta(1.0, 0.0, c), DISSIPATION_ETA / c, 1e-15);  // approaching, weakly
+  EXPECT_EQ(dissipation_beta(c, 0.0, c), 1.0);                             // capped
+  const StarState a = acoustic_star(1.3, pL, ZL, -0.4, pR, ZR);
+  const StarState b = acoustic_star(1.3, pL, ZL, -0.4, pR, ZR, 1.0);
+  EXPECT_DOUBLE_EQ(a.p, b.p);
+  EXPECT_DOUBLE_EQ(a.u, b.u);
+  const StarState z = acoustic_star(-0.3, pL, ZL, 0.5, pR, ZR, 0.0);
+  EXPECT_NEAR(z.p, (ZR * pL + ZL * pR) / (ZL + ZR), 1e-9 * pL);            // no tension from the jump
+  EXPECT_DOUBLE_EQ(z.u, a.u + (ZL * (-0.3 - 1.3) + ZR * (0.5 + 0.4)) / (ZL + ZR));
+}
+
 namespace {
 StiffenedEOS water()
 {
