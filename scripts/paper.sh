@@ -78,9 +78,10 @@ run dit10_6_b13 examples/ditching/run.py --levels 6 --below 13 --smax 0.25
 # 10 deg, 5 levels, deep boxes, probes to 0.7 m: both regimes of the root (past 160 dx_min = 0.5 m), 41 min
 run dit10_5_deep_07 examples/ditching/run.py --levels 5 --below 5 --smax 0.7
 # the dissipation limiter of pair rsph (--dissipation limited): 10 deg CI size, 10 and 4 deg 4 levels deep
-# (2 ranks alone: 8.4, 7.8 min)
+# (2 ranks alone: 8.4, 7.8 min), 10 deg 5 levels deep (27 min)
 run dit10_3_lim examples/ditching/run.py --levels 3 --dissipation limited
 run dit10_4_deep_lim examples/ditching/run.py --levels 4 --below 5 --dissipation limited
+run dit10_5_deep_lim examples/ditching/run.py --levels 5 --below 5 --dissipation limited
 run dit4_4_deep_lim examples/ditching/run.py --alpha 4 --levels 4 --smax 0.8 --below 5 --dissipation limited
 for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_nosep examples/ditching/run.py --levels $L --below 5 --separation -1; done
