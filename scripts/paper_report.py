@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
-from riemannsph.probes import LATE_SKIP_DX, past_transition, propagation_speed  # noqa: E402
+from riemannsph.probes import LATE_SKIP_DX, past_transition, propagation_speed, root_probes  # noqa: E402
 
 REF_VERTICAL = 117.0                     # seed Table 1, SPH, Ma = 0.01
 REF_DITCH = {10.0: 23.9, 4.0: 41.7}      # seed section 4.4, 2D SPH
@@ -72,6 +72,12 @@ def up_sharp(c):
     return up_window(c, EARLY[10.0][0], end) if end > 0 else np.nan
 
 
+def at(s, positions):
+    """mask of the probes at s that lie at the given positions (summaries store both rounded
+    differently)"""
+    return np.isin(np.round(s, 6), np.round(positions, 6))
+
+
 def s_late(c):
     """the probes of the later phase past its change (run.py's regimes['late']; summaries written
     before it record the later phase only, and the same rule picks them here)"""
@@ -79,14 +85,14 @@ def s_late(c):
     if "late" in r:
         return list(r["late"]["s"])
     s = np.array(c["probes"], float)
-    ahead = np.isin(np.round(s, 6), np.round(r.get("ahead", {}).get("s", []), 6))
+    ahead = at(s, r.get("ahead", {}).get("s", []))
     return s[past_transition(s, ahead, LATE_SKIP_DX * c["dx_min"])].tolist()
 
 
 def up_late(c):
     """U_P of the later phase past its change (nan with fewer than 3 probes there)"""
     s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
-    m = np.isin(np.round(s, 6), np.round(s_late(c), 6)) & np.isfinite(t)
+    m = at(s, s_late(c)) & np.isfinite(t)
     return propagation_speed(s[m], t[m])[0] if m.sum() >= 3 else np.nan
 
 
@@ -276,6 +282,13 @@ def one_per_level(runs):
     return [best[k] for k in sorted(best)]
 
 
+def current_scheme(c):
+    """a 2D ditching run of the scheme as it stands: dx0 = 100 mm, walldiv mirror, separation,
+    boxes deep under the plate, the default limiter, dissipation and shifting"""
+    return (c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
+            and separation(c) >= 0 and layout(c) == DEEP_LAYOUT and default_scheme(c))
+
+
 def plot_current(vert, dit, path, plt):
     """error against cost of the scheme as it stands (walldiv mirror; ditching: separation, boxes
     deep under the plate, dx0 = 100 mm), one line per case whatever the probe row, U_P of the
@@ -285,9 +298,7 @@ def plot_current(vert, dit, path, plt):
     if v:
         plot_vertical(ax, v, "vertical 4 deg plate: |U_P/117 - 1|", 8)
     for alpha in sorted(REF_DITCH, reverse=True):
-        s = one_per_level(c for c in dit if c["alpha"] == alpha and c.get("dim", 2) == 2
-                          and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror" and separation(c) >= 0
-                          and layout(c) == DEEP_LAYOUT and default_scheme(c))
+        s = one_per_level(c for c in dit if c["alpha"] == alpha and current_scheme(c))
         if not s:
             continue
         e = [abs(up_settled(c) / REF_DITCH[alpha] - 1) for c in s]
@@ -324,17 +335,17 @@ POT_DITCH = {10.0: 23.6, 4.0: 47.3}                  # 2D potential flow [19], v
 
 def along_root(c):
     """the root's passage in units of the run's own dx_min: for each probe past the first
-    contact's transient (s >= 0.15 m, peak above 0.1 q, the fit's probes in run.py), s/dx_min,
+    contact's transient (probes.root_probes, the fit's probes in run.py), s/dx_min,
     the local peak speed (secant between its two neighbours, nan at the ends), C_p of its peak
     and whether its wetted front ran ahead of the peak (run.py's second regime)"""
     s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
     pk = np.array(c["peaks"], float) / Q_DITCH
     tw = np.array(c.get("wet_times", [np.nan] * len(s)), float)
-    m = (s >= 0.15 - 1e-9) & (s <= 0.8 + 1e-9) & (pk > 0.1) & np.isfinite(t)
+    m = root_probes(s, pk) & np.isfinite(t)
     s, t, pk, tw = s[m], t[m], pk[m], tw[m]
     u = np.full(len(s), np.nan)
     u[1:-1] = (s[2:] - s[:-2]) / (t[2:] - t[:-2])
-    ahead = np.isin(np.round(s, 6), np.round(c.get("regimes", {}).get("ahead", {}).get("s", []), 6))
+    ahead = at(s, c.get("regimes", {}).get("ahead", {}).get("s", []))
     # the wetted front's lead over the peak, in dx_min at the seed's U_P
     lead = (t - tw) * REF_DITCH.get(c["alpha"], 20.0) / c["dx_min"]
     return s / c["dx_min"], u, pk, ahead, lead
@@ -345,19 +356,13 @@ def plot_resolution(dit, path, plt):
     as it stands: the flow from the trailing edge's first contact is self-similar (no length scale
     while gravity and the plate's far edge do not matter), so what changes at a fixed s/dx_min
     across levels is set by the resolution, not by the physics"""
-    runs = [c for c in dit if c.get("dim", 2) == 2 and "peaks" in c and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
-            and separation(c) >= 0 and layout(c) == DEEP_LAYOUT and default_scheme(c)]
+    runs = [c for c in dit if current_scheme(c) and "peaks" in c]
     alphas = sorted({c["alpha"] for c in runs if c["alpha"] in REF_DITCH}, reverse=True)
     if not alphas:
         return
     fig, ax = plt.subplots(3, len(alphas), figsize=(6 * len(alphas), 10), squeeze=False, sharex="col")
     for j, alpha in enumerate(alphas):
-        series = sorted((c for c in runs if c["alpha"] == alpha), key=lambda c: (c["levels"], -c["probes"][-1]))
-        seen = set()
-        for c in series:
-            if c["levels"] in seen:       # one run per level: the longest
-                continue
-            seen.add(c["levels"])
+        for c in one_per_level(c for c in runs if c["alpha"] == alpha):
             x, u, pk, ahead, lead = along_root(c)
             col = f"C{c['levels'] % 10}"
             lab = f"{c['levels']} levels ({c['dx_min'] * 1e3:.4g} mm)"

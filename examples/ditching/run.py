@@ -152,7 +152,7 @@ def main(argv=None):
     # past the impact of the trailing edge itself, reached by the root before t_end, and not past
     # P16 (0.8 m; the root then nears the leading edge at 1 m, where the jet leaves the plate)
     q = 0.5 * RHO * (U ** 2 + V ** 2)
-    keep = (s >= 0.15) & (s <= NAMED["P16"] + 1e-9) & (pk > 0.1 * q)
+    keep = probes.root_probes(s, pk / q, s_max=NAMED["P16"])
     fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
     up, sd = fit(keep, tp)
     if not np.isfinite(up):   # a run too short for the root to pass three probes: say so, keep the record

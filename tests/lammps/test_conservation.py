@@ -6,9 +6,13 @@ import pytest
 from conftest import periodic_box, run_dambreak, state
 
 
-@pytest.mark.parametrize("dim,steps", [(2, 300), (3, 60)])
-def test_periodic_box_conserves_mass_and_momentum(lmp, dim, steps):
+# with the dissipation limiter p* of a pair stays one value for both particles: round-off as without it
+@pytest.mark.parametrize("dim,steps,pair", [(2, 300, ""), (3, 60, ""), (2, 300, "dissipation limited")])
+def test_periodic_box_conserves_mass_and_momentum(lmp, dim, steps, pair):
     periodic_box(lmp, dim=dim, n=12 if dim == 2 else 8)
+    if pair:
+        lmp.command(f"pair_style rsph {pair}")
+        lmp.command("pair_coeff * * 0.01")
     lmp.command("fix shift all rsph/shift")
     lmp.command("run 0")
     s0 = state(lmp)
@@ -33,20 +37,3 @@ def test_dambreak_mass_constant_over_1000_steps():
     L.close()
     assert abs(m_end - m_start) <= 1e-12 * m_start
 
-
-def test_dissipation_limiter_conserves_mass_and_momentum(lmp):
-    # p* of a pair stays one value for both particles with the limiter: round-off as without it
-    periodic_box(lmp, dim=2, n=12)
-    lmp.command("pair_style rsph dissipation limited")
-    lmp.command("pair_coeff * * 0.01")
-    lmp.command("fix shift all rsph/shift")
-    lmp.command("run 0")
-    s0 = state(lmp)
-    p0 = (s0["m"][:, None] * s0["v"]).sum(axis=0)
-    scale = (s0["m"][:, None] * np.abs(s0["v"])).sum()
-    lmp.command("run 300")
-    s1 = state(lmp)
-    p1 = (s1["m"][:, None] * s1["v"]).sum(axis=0)
-    assert np.abs(s1["x"] - s0["x"]).max() > 1e-4
-    assert abs(s1["m"].sum() - s0["m"].sum()) <= 1e-13 * s0["m"].sum()
-    assert np.all(np.abs(p1 - p0) <= 1e-13 * scale), (p1 - p0) / scale
