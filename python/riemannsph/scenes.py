@@ -84,7 +84,6 @@ class PlateScene:
     skin: float = 0.3               # neighbour skin in finest spacings (the lists are rebuilt
     #                                 when a particle has moved half of it)
     dissipation: str = ""           # pair rsph dissipation ('' = its default, acoustic; 'limited')
-    wall_dissipation: str = ""      # pair rsph walldissipation ('' = its default, acoustic; 'limited')
     walldiv: str = ""               # pair rsph walldiv ('' = its default, mirror; 'body': the form
     #                                 before 2026-12-14)
     shift_uref: float = 0.0         # reference speed of the shifting law (0: the vertical speed U)
@@ -308,7 +307,7 @@ create_atoms 2 region walls
 group water type 1
 group plate type 3
 {"" if self.resume else self.initial_state_commands()}
-pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separation {self.separation:.10g}" if self.separation >= 0 else ""}{" walldiv " + self.walldiv if self.walldiv else ""}{" dissipation " + self.dissipation if self.dissipation else ""}{" walldissipation " + self.wall_dissipation if self.wall_dissipation else ""}
+pair_style rsph{" limiter " + self.limiter if self.limiter else ""}{f" separation {self.separation:.10g}" if self.separation >= 0 else ""}{" walldiv " + self.walldiv if self.walldiv else ""}{" dissipation " + self.dissipation if self.dissipation else ""}
 {self.pair_commands()}
 neigh_modify delay 0 every 1 check yes exclude type 2 2 exclude type 2 3 exclude type 3 3
 fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t in self.fluid_types)} wall 2*3 cfl {self.cfl:.10g}

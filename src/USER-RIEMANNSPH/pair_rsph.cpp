@@ -59,7 +59,6 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   wall_tension = std::numeric_limits<double>::infinity();
   walldiv_mirror = 1;
   diss_limited = 0;
-  wall_diss_limited = 0;
   pres = csnd = icsq = lambda = nullptr;
   kinvR = kcoef = nullptr;
   acc = grad = gradc = normal = nullptr;
@@ -115,7 +114,6 @@ void PairRsph::allocate()
 }
 
 /* pair_style rsph [support R/dx] [limiter minmod|vanleer|none|first] [separation P]
-                   [dissipation acoustic|limited] [walldissipation acoustic|limited]
                    [walldiv mirror|body] */
 void PairRsph::settings(int narg, char **arg)
 {
@@ -124,7 +122,6 @@ void PairRsph::settings(int narg, char **arg)
   wall_tension = std::numeric_limits<double>::infinity();
   walldiv_mirror = 1;
   diss_limited = 0;
-  wall_diss_limited = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "support") == 0) {
@@ -161,15 +158,6 @@ void PairRsph::settings(int narg, char **arg)
       else
         error->all(FLERR, "pair_style rsph: unknown dissipation '{}' (use acoustic or limited)", w);
       iarg += 2;
-    } else if (strcmp(arg[iarg], "walldissipation") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph walldissipation", error);
-      const std::string w = arg[iarg + 1];
-      if (w == "acoustic") wall_diss_limited = 0;
-      else if (w == "limited") wall_diss_limited = 1;
-      else
-        error->all(FLERR, "pair_style rsph: unknown walldissipation '{}' (use acoustic or limited)",
-                   w);
-      iarg += 2;
     } else if (strcmp(arg[iarg], "walldiv") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph walldiv", error);
       const std::string w = arg[iarg + 1];
@@ -181,7 +169,7 @@ void PairRsph::settings(int narg, char **arg)
     } else
       error->all(FLERR,
                  "pair_style rsph: unknown keyword '{}' (known: support, limiter, separation, dissipation, "
-                 "walldissipation, walldiv)", arg[iarg]);
+                 "walldiv)", arg[iarg]);
   }
 }
 
@@ -605,11 +593,7 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
         const double pR = pres[k] + rk * hyd;
         const double rR = rk + rk * hyd / (ck * ck);
         const double uR = 2.0 * uw - uk;
-        // walldissipation limited: the same limiter on the mirror problem, whose jump
-        // 2 (u_k - u_w) would otherwise push with rho c per unit of approach speed from
-        // anywhere inside the kernel, before the water reaches the face
-        const double beta = wall_diss_limited ? dissipation_beta(uk, uR, ck) : 1.0;
-        const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck, beta);
+        const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
         // separation: a wall pushes but holds at most wall_tension; below it the
         // pair is a free surface (no force, no volume flux), as a cavity opening
         if (st.p < -wall_tension) continue;
@@ -859,9 +843,9 @@ void PairRsph::read_restart(FILE *fp)
 
 void PairRsph::write_restart_settings(FILE *fp)
 {
-  // the dissipation flags ride in the limiter's int (bits 4 and 5), so restart files
-  // written before the keywords existed still read (as acoustic)
-  int l = static_cast<int>(limiter) | (diss_limited << 4) | (wall_diss_limited << 5);
+  // the dissipation flag rides in the limiter's int (bit 4), so restart files written
+  // before the keyword existed still read (as acoustic)
+  int l = static_cast<int>(limiter) | (diss_limited << 4);
   fwrite(&support, sizeof(double), 1, fp);
   fwrite(&l, sizeof(int), 1, fp);
   fwrite(&wall_tension, sizeof(double), 1, fp);
@@ -882,7 +866,6 @@ void PairRsph::read_restart_settings(FILE *fp)
   MPI_Bcast(&wall_tension, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&l, 1, MPI_INT, 0, world);
   diss_limited = (l >> 4) & 1;
-  wall_diss_limited = (l >> 5) & 1;
   limiter = static_cast<Limiter>(l & 15);
 }
 

@@ -47,7 +47,6 @@ class PairRsph : public Pair {
   double support;    // R / dx
   double wall_tension;    // largest tension a wall holds on the fluid (inf: no separation)
   int diss_limited;       // 1: p*'s dissipation through dissipation_beta (rsph_riemann.h)
-  int wall_diss_limited;  // 1: the same on the wall (mirror) problem
   int walldiv_mirror;     // 1: the wall enters div v0 as the fluid's mirror image (default)
   double **dx;       // particle spacing per type pair; R = support * dx
   double **cut;      // kernel support radius R per type pair

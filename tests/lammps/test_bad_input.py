@@ -30,10 +30,6 @@ def test_unknown_limiter():
     assert "unknown limiter 'superbee'" in error_of("pair_style rsph limiter superbee\n")
 
 
-def test_unknown_walldissipation():
-    assert "unknown walldissipation 'none'" in error_of("pair_style rsph walldissipation none\n")
-
-
 def test_unknown_walldiv():
     assert "unknown walldiv 'ghost'" in error_of("pair_style rsph walldiv ghost\n")
 

@@ -70,22 +70,3 @@ def test_restart_keeps_the_dissipation_limiter(tmp_path):
         np.testing.assert_allclose(runs["restored"][k], a[k], rtol=1e-12, atol=1e-14, err_msg=k)
     # the flag matters here: the same restart run with the acoustic solver goes elsewhere
     assert np.abs(runs["acoustic"]["v"] - a["v"]).max() > 1e-6
-
-
-def test_restart_keeps_the_wall_dissipation_limiter(tmp_path):
-    """pair rsph walldissipation limited goes through a restart file (bit 5 of the limiter's int):
-    the piston tube continued from its restart file equals the uninterrupted run, and the flag
-    matters there (the acoustic wall problem gives other velocities)."""
-    from test_walls import piston_tube
-    runs = {}
-    for name, pair, restart in (("straight", "walldissipation limited", None),
-                                ("restarted", "walldissipation limited", tmp_path / "t.restart"),
-                                ("acoustic", "", None)):
-        L = open_lammps()
-        x, t, p, v, time, vol = piston_tube(L, 0.2, c0=20.0, pair=pair, restart=restart)
-        runs[name] = (x, v, p)
-        if restart is None:
-            L.close()
-    for k in range(3):
-        np.testing.assert_allclose(runs["restarted"][k], runs["straight"][k], rtol=1e-12, atol=1e-12)
-    assert np.abs(runs["acoustic"][1] - runs["straight"][1]).max() > 1e-6

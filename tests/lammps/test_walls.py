@@ -65,12 +65,9 @@ neigh_modify exclude type 2 2
     return x, t, p, v, time, volume
 
 
-# walldissipation limited: the mirror problem's dissipation is limited, and the wall compresses the
-# water through the volume equation instead (measured: 1.0190 against 1.0195 of rho0 c0 U)
-@pytest.mark.parametrize("pair", ["", "walldissipation limited"])
-def test_piston_water_hammer(lmp, pair):
+def test_piston_water_hammer(lmp):
     U, c0 = 0.2, 20.0
-    x, t, p, v, time, _ = piston_tube(lmp, U, c0=c0, pair=pair)
+    x, t, p, v, time, _ = piston_tube(lmp, U, c0=c0)
     water = t == 1
     xp = U * time                      # piston face
     front = c0 * time
@@ -97,13 +94,11 @@ def test_piston_water_hammer(lmp, pair):
                                                   ("separation 0", False, False),
                                                   ("separation 1000", False, False),
                                                   ("separation 1000", False, True),
-                                                  ("separation 1.0e4", True, True),
-                                                  ("walldissipation limited", True, True)])
+                                                  ("separation 1.0e4", True, True)])
 def test_retreating_piston_pulls_or_separates(lmp, tmp_path, pair, holds, restart):
     """The piston retreats at U: the wall Riemann problem puts a tension of rho0 c0 U = 4000 Pa
     on the water (the star pressure is -rho0 c0 U whatever the water does), and the water
-    follows the piston. With walldissipation limited the star pressure is the water's own and
-    the tension comes from the volume equation (the mirror image recedes): it still holds. With separation P >= 4000 Pa the wall still holds; below it the wall
+    follows the piston. With separation P >= 4000 Pa the wall still holds; below it the wall
     lets go at once: the water stays exactly at rest (no gravity) and a gap opens. The setting
     goes through a restart file."""
     U, c0 = 0.2, 20.0
