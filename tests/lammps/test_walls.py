@@ -1,6 +1,9 @@
 """Walls: a piston (wall particles moving at U into still water) raises the
 pressure behind the acoustic front to the water-hammer value rho0 c0 U; pulled
 back, it pulls the water after it unless pair rsph separation lets go."""
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -200,3 +203,20 @@ def test_piston_sweeps_the_water_volume(lmp, tmp_path, U, pair, restart, tol):
         assert 0.01 < err < 0.04, err  # the earlier form: the body setting survives the restart
     else:
         assert abs(err) < tol, err
+
+
+def test_a_wall_acts_on_water_one_spacing_before_it_reaches_it():
+    """Contact in SPH is kernel overlap (scripts/wall_gap.py; the ditching README's "The water on
+    the face"). A wall at 4.3 m/s meeting still water in contact (first row dx/2 from its face)
+    gives the water hammer at once; with the first row 1.5 dx from the face the wall compresses
+    that row to about the water hammer within 12 steps, while it is still more than 1.4 dx away and
+    moves at only a third of the wall's speed (measured: 1.12 rho0 c0 U, 0.30 U, 1.47 dx)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+    from wall_gap import approach
+    (_, _, rows0), (_, _, rows) = approach(gap=0.0, steps=12)
+    d, v, p = rows[0]
+    assert abs(d - 0.5) < 0.01 and abs(v - 1) < 0.02 and abs(p - 1) < 0.02, rows
+    (_, _, rows0), (_, _, rows) = approach(gap=1.0, steps=12)
+    assert rows0[0][0] == pytest.approx(1.5)
+    d, v, p = rows[0]
+    assert d > 1.4 and v < 0.5 and p > 0.8, rows
