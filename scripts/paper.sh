@@ -86,6 +86,8 @@ run dit4_4_deep_lim examples/ditching/run.py --alpha 4 --levels 4 --smax 0.8 --b
 # the limiter at 4 deg, 5 and 6 levels deep (2 ranks alone: 25, 50 min)
 run dit4_5_deep_lim examples/ditching/run.py --alpha 4 --levels 5 --smax 0.8 --below 5 --dissipation limited
 run dit4_6_deep_lim examples/ditching/run.py --alpha 4 --levels 6 --below 5 --dissipation limited
+# and at 10 deg, 6 levels deep, probes to 0.25 m (46 min): erratic (a probe peaks out of order)
+run dit10_6_deep_lim examples/ditching/run.py --levels 6 --below 5 --smax 0.25 --dissipation limited
 for L in 3 4 5; do run dit10_${L}_nosep examples/ditching/run.py --levels $L --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_nosep examples/ditching/run.py --levels $L --below 5 --separation -1; done
 for L in 4 5; do run dit10_${L}_deep_body examples/ditching/run.py --levels $L --below 5 --walldiv body; done
