@@ -15,40 +15,16 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from riemannsph.runner import open_lammps  # noqa: E402
+from riemannsph.scenes import piston_tube_commands, piston_tube_fixes  # noqa: E402
 
 
 def approach(U=4.3, gap=1.0, steps=180, pair="", every=12):
     """[(step, time, [(distance from the face / dx, v / U, p / (rho0 c0 U)) for the first 3 rows])]"""
     c0, dx = 1480.0, 0.01
     lmp = open_lammps()
-    lmp.commands_string(f"""
-units si
-dimension 2
-boundary f p p
-atom_style rsph
-atom_modify map array
-region box block -0.1 1.2 0 0.04 -0.005 0.005 units box
-create_box 2 box
-lattice sq {dx} origin 0.5 0.5 0
-region water block 0 1.0 INF INF INF INF units box
-region wall block -0.04 0 INF INF INF INF units box
-create_atoms 1 region water
-create_atoms 2 region wall
-group water type 1
-group wall type 2
-displace_atoms water move {gap * dx} 0 0 units box
-set group all sph/rho 1000
-set group all volume {dx * dx}
-pair_style rsph {pair}
-pair_coeff * * {dx}
-neighbor {0.3 * dx} bin
-neigh_modify exclude type 2 2
-timestep {0.3 * 4 * dx / c0}
-fix int all rsph/integrate eos 1 1000 {c0} 7 0 wall 2 dt fixed
-fix mv wall move linear {U} 0 0 units box
-compute st all rsph/atom
-run 0
-""")
+    # 4 rows across, the far end free: the record is clean until the wave comes back from it
+    lmp.commands_string(piston_tube_commands(dx, rows=4, gap=gap, far_wall=False, pair=pair))
+    lmp.commands_string(piston_tube_fixes(U, dx, c0))
     n = lmp.extract_global("nlocal")
     hammer = 1000.0 * c0 * U
     out = []

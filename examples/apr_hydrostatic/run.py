@@ -12,7 +12,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from riemannsph import run_input  # noqa: E402
+from riemannsph import run_input, theory  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
 
 RHO0, G, H, W = 1000.0, 9.81, 1.0, 2.0
@@ -57,7 +57,7 @@ def main(argv=None):
     d = np.loadtxt(out / "apr_tank.dump", skiprows=9)
     typ, x, y, vx, vy, rho, flag = d[:, 1], d[:, 2], d[:, 3], d[:, 4], d[:, 5], d[:, 6], d[:, 7].astype(int)
     c0 = ncfl * np.sqrt(G * H)
-    p = RHO0 * c0**2 / 7 * ((rho / RHO0) ** 7 - 1)
+    p = theory.stiffened_pressure(rho, RHO0, c0)
     active = (flag & 1) == 0
     dx0 = H / a.nx
     ref = RHO0 * G * H

@@ -10,10 +10,7 @@ import math
 
 import numpy as np
 
-
-def stiffened_pressure(rho, rho0, c0, gamma=7.0):
-    """pair rsph's EOS with no background pressure (the scenes' 'eos T rho0 c0 7 0')"""
-    return rho0 * c0 ** 2 / gamma * ((rho / rho0) ** gamma - 1.0)
+from .theory import cp_ditching, stiffened_pressure
 
 
 def face_frame(x, typ, alpha_deg, dx, plate_type=3):
@@ -51,8 +48,7 @@ def face_profile(x, v, rho, typ, alpha_deg, dx, rho0=1000.0, c0=1480.0, U=40.0, 
     vp = v[plate].mean(axis=0)
     fluid = np.isin(typ, fluid_types) if fluid_types is not None else (typ == 1) | (typ > 3)
     ut = (v - vp) @ t
-    q = 0.5 * rho0 * (U ** 2 + V ** 2)
-    cp = stiffened_pressure(np.asarray(rho, float), rho0, c0) / q
+    cp = cp_ditching(stiffened_pressure(np.asarray(rho, float), rho0, c0), rho0, U, V)
     face = fluid & (h > -dx) & (h < 2.0 * dx) & (s > 0) & (s < chord)
     if not face.any():
         raise ValueError("no water on the face in this state")

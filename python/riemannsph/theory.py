@@ -35,3 +35,9 @@ def cp_peak_ditching(U, V, u_p):
     """Expected C_p peak for oblique entry with the spray-root speed relative to still
     water, (U + U_P)^2 / (U^2 + V^2) (physics.md 4.4)."""
     return (U + u_p) ** 2 / (U * U + V * V)
+
+
+def stiffened_pressure(rho, rho0, c0, gamma=7.0):
+    """pair rsph's EOS with no background pressure (fix rsph/integrate 'eos T rho0 c0 7 0'):
+    rho0 c0^2 / gamma ((rho / rho0)^gamma - 1); works on numpy arrays."""
+    return rho0 * c0 ** 2 / gamma * ((rho / rho0) ** gamma - 1.0)

@@ -9,43 +9,17 @@ import pytest
 
 from conftest import open_lammps
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from riemannsph.scenes import piston_tube_commands, piston_tube_fixes  # noqa: E402
+
 
 def piston_tube(lmp, U, dx=0.01, c0=20.0, pair="", restart=None):
     """A 1 m tube of still water between two walls; the left wall (the piston) moves at U.
     Runs until the acoustic front is half way down the tube; returns x, type, p, v, time and
     the water's total volume.
     restart: a file to write the set-up to and read it back from (pair settings included)."""
-    fixes = f"""
-timestep {0.3*4*dx/c0}
-fix int all rsph/integrate eos 1 1000 {c0} 7 0 wall 2 dt fixed   # fix move forbids dt changes
-fix mv piston move linear {U} 0 0 units box
-compute st water rsph/atom
-run 0
-"""
-    lmp.commands_string(f"""
-units si
-dimension 2
-boundary f p p
-atom_style rsph
-atom_modify map array
-lattice sq {dx} origin 0.5 0.5 0
-region box block -6 106 0 10 -0.5 0.5
-create_box 2 box
-region water block 0 100 0 10 -0.5 0.5
-region left block -4 0 0 10 -0.5 0.5
-region right block 100 104 0 10 -0.5 0.5
-create_atoms 1 region water
-create_atoms 2 region left
-create_atoms 2 region right
-group water type 1
-group piston region left
-set group all sph/rho 1000
-set group all volume {dx*dx}
-pair_style rsph {pair}
-pair_coeff * * {dx}
-neighbor {0.3*dx} bin
-neigh_modify exclude type 2 2
-""")
+    fixes = piston_tube_fixes(U, dx, c0)
+    lmp.commands_string(piston_tube_commands(dx, pair=pair))
     lmp.commands_string(fixes)
     if restart:                        # a fresh instance (clear would drop the plugin's styles)
         lmp.command(f"write_restart {restart}")

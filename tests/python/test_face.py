@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from riemannsph.face import face_profile, stiffened_pressure  # noqa: E402
+from riemannsph.face import face_profile  # noqa: E402
+from riemannsph.theory import stiffened_pressure  # noqa: E402
 from riemannsph.scenes import PlateScene  # noqa: E402
 
 
