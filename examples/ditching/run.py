@@ -142,10 +142,8 @@ def main(argv=None):
     t, Pall = probes.read_probes(out / "probes.dat")
     n, nall = len(pos), len(pos) * len(wrows)
     Pgrid = Pall[:, nall:2 * nall] if a.sensor > 0 else Pall[:, :nall]     # sensor averages (as the paper)
-    # the spray root reaches s near s/U_P: peaks before s/(2 U_P,seed) are the acoustic
-    # transient of the first contact (strong at coarse spacings), not the root
     u_ref = ref["sph"] if np.isfinite(ref["sph"]) else 20.0
-    Pgrid = np.where(t[:, None] > np.tile(np.array(pos), len(wrows))[None, :] / (2 * u_ref), Pgrid, 0.0)
+    Pgrid = probes.after_first_contact(t, Pgrid, np.tile(np.array(pos), len(wrows)), u_ref)
     P = Pgrid[:, :n]                                                     # the centreline
     tp, pk = probes.peak_times(t, P)
     s = np.array(pos)

@@ -42,6 +42,20 @@ def wet_times(t, p, level):
     return np.where(hit.any(axis=0), np.asarray(t, float)[first], np.nan)
 
 
+def after_first_contact(t, p, positions, u_ref):
+    """The probe record with the values before s/(2 u_ref) set to zero: a ditching root reaches s
+    near s/U_P, so peaks before half that time are the acoustic transient of the first contact
+    (strong at coarse spacings), not the root. p[n_t, n_probes], positions s[n_probes]."""
+    t, p, s = np.asarray(t, float), np.asarray(p, float), np.asarray(positions, float)
+    return np.where(t[:, None] > s[None, :] / (2 * u_ref), p, 0.0)
+
+
+def passed(t, peak_t, hold):
+    """Which peaks the root has passed: the record goes on for at least 'hold' after them (a
+    maximum near the end of a running record may still be rising)."""
+    return np.asarray(peak_t, float) <= np.asarray(t, float)[-1] - hold
+
+
 def local_speeds(positions, times, window):
     """Arrival speed over consecutive windows of 'window' probes: list of (s_lo, s_hi, speed)
     from the end points of each window (windows overlap by one probe)."""

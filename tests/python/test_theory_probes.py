@@ -119,3 +119,45 @@ def test_plate_boxes_nest_and_deepen_below():
     assert fine[0] == 4 and fine[1][1] == pytest.approx(pts[:, 1].min() - 3 * R)   # margin 3 R
     for (_, lo, hi), (_, lo_in, hi_in) in zip(deep[:-1], deep[1:]):   # each box holds the next finer
         assert (lo < lo_in).all() and (hi > hi_in).all()
+
+
+def test_first_contact_mask_and_passed_peaks():
+    t = np.linspace(0.0, 1.0, 11)
+    P = np.ones((11, 2))
+    m = probes.after_first_contact(t, P, [0.4, 1.0], u_ref=1.0)     # zero before s/2
+    assert m[:, 0].tolist() == [0.0, 0.0, 0.0] + [1.0] * 8 and m[:, 1].tolist() == [0.0] * 6 + [1.0] * 5
+    assert probes.passed(t, [0.5, 0.8, 1.0], hold=0.2).tolist() == [True, True, False]
+
+
+def synthetic_ditching_record(path, u_p=38.0, t_end=0.012):
+    """A probe file as fix rsph/probe writes it for run.py's row (point columns, then sensor
+    columns): a peak of C_p 3 passing s at s/u_p + 1 ms, and a first-contact spike at 0.2 ms on
+    every probe; the record stops at t_end, before the peaks at 0.45 and 0.5 m."""
+    s = np.round(np.arange(0.05, 0.55, 0.05), 4)
+    t = np.arange(0.0, t_end, 2e-6)
+    q = 0.5 * 1000.0 * (40.0 ** 2 + 1.5 ** 2)
+    arrive = s / u_p + 1e-3
+    P = 3 * q * np.exp(-((t[:, None] - arrive[None, :]) / 1e-4) ** 2)
+    P[np.argmin(abs(t - 2e-4))] += 5 * q                           # the acoustic transient of the first contact
+    with open(path, "w") as f:
+        f.write("# fix rsph/probe probe: synthetic\n# probes (s): " + " ".join(f"{x:g}" for x in s) + "\n")
+        f.write("# time " + " ".join(f"p{k + 1}" for k in range(len(s))) + " "
+                + " ".join(f"sensor{k + 1}" for k in range(len(s))) + "\n")
+        np.savetxt(f, np.column_stack([t, 0.5 * P, P]))              # point values differ from the sensors
+    return s, arrive, q
+
+
+def test_root_so_far_reads_a_running_record(tmp_path, capsys):
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+    from root_so_far import main, root_so_far
+    s, arrive, q = synthetic_ditching_record(tmp_path / "probes.dat")
+    r = root_so_far(tmp_path / "probes.dat", alpha=4.0, hold=2e-4)
+    # passed: the probes whose peak lies 0.2 ms before the end; the first-contact spike is masked
+    assert r["done"].tolist() == (arrive <= r["t_end"] - 2e-4).tolist() and not r["done"][-1]
+    assert np.allclose(r["tp"][r["done"]], arrive[r["done"]], atol=2e-6)
+    assert np.allclose(r["cp"][r["done"]], 3.0, rtol=1e-3)              # the sensor columns
+    assert r["fit"][0] == pytest.approx(38.0, rel=2e-3) and r["use"].sum() == r["done"].sum() - 2
+    assert root_so_far(tmp_path / "probes.dat", 4.0, 2e-4, point=True)["cp"][0] == pytest.approx(1.5, rel=1e-3)
+    main([str(tmp_path), "--alpha", "4"])
+    out = capsys.readouterr().out
+    assert "not passed yet" in out and "U_P over 0.15-0.4 m: 38.0" in out
