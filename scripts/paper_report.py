@@ -14,9 +14,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from riemannsph.probes import LATE_SKIP_DX, past_transition, propagation_speed, root_probes  # noqa: E402
+from riemannsph.theory import DITCHING_U, DITCHING_U_P, DITCHING_V  # noqa: E402
 
 REF_VERTICAL = 117.0                     # seed Table 1, SPH, Ma = 0.01
-REF_DITCH = {10.0: 23.9, 4.0: 41.7}      # seed section 4.4, 2D SPH
+REF_DITCH = {a: r["sph"] for a, r in DITCHING_U_P.items()}      # seed section 4.4, 2D SPH
 
 
 def dx0(c):
@@ -329,8 +330,8 @@ def plot_current(vert, dit, path, plt):
     print(f"plot: {path}")
 
 
-Q_DITCH = 0.5 * 1000.0 * (40.0 ** 2 + 1.5 ** 2)     # eq. 6's dynamic pressure [Pa]
-POT_DITCH = {10.0: 23.6, 4.0: 47.3}                  # 2D potential flow [19], via the seed
+Q_DITCH = 0.5 * 1000.0 * (DITCHING_U ** 2 + DITCHING_V ** 2)     # eq. 6's dynamic pressure [Pa]
+POT_DITCH = {a: r["pot"] for a, r in DITCHING_U_P.items()}       # 2D potential flow [19], via the seed
 
 
 def along_root(c):

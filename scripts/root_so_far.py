@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where the spray root of a ditching run has got to, from its probe file alone: for a run still
 going (or stopped before run.py's analysis), the peaks it has passed, their C_p and wetting times,
-the local speeds between them and U_P over the passed probes from 0.15 m on.
+the local speeds between them and U_P over the passed probes run.py's fit would take (0.15 m to P16).
 
     python scripts/root_so_far.py RUNDIR [--alpha 4] [--hold 0.2] [--point]
 
@@ -17,8 +17,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from riemannsph import probes, theory  # noqa: E402
 
-U, V, RHO = 40.0, 1.5, 1000.0
-SEED_UP = {4.0: 41.7, 10.0: 23.9}       # the seed's 2D SPH, as run.py's targets
+U, V, RHO = theory.DITCHING_U, theory.DITCHING_V, 1000.0
 
 
 def probe_positions(path):
@@ -40,14 +39,15 @@ def root_so_far(path, alpha, hold, point=False):
     if P.shape[1] not in (n, 2 * n):
         raise SystemExit(f"{path}: {P.shape[1]} columns for {n} probes (a 3D file? this reads one row)")
     P = P[:, :n] if point or P.shape[1] == n else P[:, n:2 * n]
-    P = probes.after_first_contact(t, P, s, SEED_UP.get(alpha, 20.0))
-    q = 0.5 * RHO * (U ** 2 + V ** 2)
-    tp, pk = probes.peak_times(t, P)
-    tw = probes.wet_times(t, P, 0.05 * q)
-    done = probes.passed(t, tp, hold) & (pk / q > 0.1)
-    use = done & (s >= 0.15 - 1e-9)
+    P = probes.after_first_contact(t, P, s, theory.DITCHING_U_P.get(alpha, dict(sph=20.0))["sph"])
+    cp = theory.cp_ditching(P, RHO, U, V)
+    tp, cpk = probes.peak_times(t, cp)
+    tw = probes.wet_times(t, cp, 0.05)
+    reached = probes.passed(t, tp, hold)
+    done = reached & (cpk > 0.1)
+    use = reached & probes.root_probes(s, cpk)           # the probes run.py's fit takes, passed
     fit = probes.propagation_speed(s[use], tp[use]) if use.sum() >= 3 else (np.nan, np.nan)
-    return dict(t_end=float(t[-1]), s=s, tp=tp, cp=pk / q, tw=tw, done=done, use=use, fit=fit)
+    return dict(t_end=float(t[-1]), s=s, tp=tp, cp=cpk, tw=tw, done=done, use=use, fit=fit)
 
 
 def main(argv=None):
@@ -75,7 +75,7 @@ def main(argv=None):
                                              for k in range(len(s) - 1)))
     up, sd = r["fit"]
     if np.isfinite(up):
-        ref = SEED_UP.get(a.alpha)
+        ref = theory.DITCHING_U_P.get(a.alpha, {}).get("sph")
         vs = f" ({100 * (up / ref - 1):+.1f}% against the seed's {ref})" if ref else ""
         print(f"  U_P over {s[0]:g}-{s[-1]:g} m: {up:.2f} +- {sd:.2f} m/s{vs}; "
               f"(U+U_P)^2/(U^2+V^2) = {theory.cp_peak_ditching(U, V, up):.2f}")

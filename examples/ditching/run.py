@@ -33,8 +33,7 @@ from riemannsph.checks import Check, finish  # noqa: E402
 from riemannsph.runner import mpi_world  # noqa: E402
 from riemannsph.scenes import PlateScene  # noqa: E402
 
-U, V, RHO = 40.0, 1.5, 1000.0
-TARGET = {10.0: dict(sph=23.9, pot=23.6), 4.0: dict(sph=41.7, pot=47.3)}
+U, V, RHO = theory.DITCHING_U, theory.DITCHING_V, 1000.0
 NAMED = {"P4": 0.2, "P8": 0.4, "P16": 0.8}
 
 
@@ -107,7 +106,7 @@ def main(argv=None):
     pos = sorted(set(row + [s for s in NAMED.values() if s <= a.smax]))
     # 3D: the centreline row first, then rows off the centreline (one half: the flow is symmetric)
     wrows = [0.0] + [w for w in map(float, a.wrows.split(",")) if w != 0.0] if a.dim == 3 else [0.0]
-    ref = TARGET.get(a.alpha, dict(sph=float("nan"), pot=float("nan")))
+    ref = theory.DITCHING_U_P.get(a.alpha, dict(sph=float("nan"), pot=float("nan")))
     # until the spray root has passed the last probe (at the seed's speed), plus margin
     t_end = 1.4 * a.smax / ref["sph"] if np.isfinite(ref["sph"]) else 1.4 * a.smax / 20.0
     t_end = a.tend or t_end

@@ -4,6 +4,11 @@ All functions take SI values and angles in degrees.
 """
 import math
 
+# the ditching cases of seed section 4: speeds (m/s) and the spray-root speed U_P along the plate,
+# relative to it, by pitch (deg): the seed's 2D SPH and the 2D potential flow of its ref. [19]
+DITCHING_U, DITCHING_V = 40.0, 1.5
+DITCHING_U_P = {10.0: dict(sph=23.9, pot=23.6), 4.0: dict(sph=41.7, pot=47.3)}
+
 
 def wagner_up(U, alpha_deg):
     """Wagner spray-root (pressure-peak) speed along a wedge, seed eq. 5: (pi/2) U cot(alpha)."""

@@ -26,6 +26,10 @@ def test_ditching_cp():
     assert theory.cp_peak_ditching(40.0, 1.5, 23.6) == pytest.approx(2.52, abs=0.01)
     assert 0.5 * 1000 * 40**2 * (1 + (1.5 / 40) ** 2) == pytest.approx(801125.0)
     assert theory.cp_ditching(801125.0, 1000.0, 40.0, 1.5) == pytest.approx(1.0)
+    # the case constants shared by run.py, paper_report and root_so_far: the seed's C_p,max 4.77 from 47.3
+    U, V, up = theory.DITCHING_U, theory.DITCHING_V, theory.DITCHING_U_P
+    assert theory.cp_peak_ditching(U, V, up[4.0]["pot"]) == pytest.approx(4.77, abs=0.015)
+    assert up[4.0]["sph"] == 41.7 and up[10.0]["sph"] == 23.9 and up[10.0]["pot"] == 23.6
 
 
 def test_moving_average_and_peaks():
