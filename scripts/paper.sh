@@ -65,7 +65,8 @@ run dit4_6_deep examples/ditching/run.py --alpha 4 --levels 6 --below 5
 run dit4_7_deep examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.25 --tend 0.0066
 run dit4_8_deep examples/ditching/run.py --alpha 4 --levels 8 --below 5 --smax 0.2 --ds 0.025 --tend 0.0052
 # 4 deg, 7 levels deep, probes to P16 (0.8 m = 1024 dx_min): about 5 h on 2 ranks (estimated from
-# the rate of its first 15 000 steps of 34 000, 2026-12-15)
+# the rate of its first 15 000 steps of 34 000, 2026-12-15; that run was lost at step 17 200 or
+# later with its machine, and none has finished here)
 run dit4_7_deep_08 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.8
 # the box layout at 4 deg, 5 levels, probes to 0.3 m: finest box 100 mm deep, 200 mm, coarser boxes
 # twice as far apart (13, 18, 18 min, 1 rank each, two sharing the cores)
