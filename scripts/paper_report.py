@@ -104,6 +104,21 @@ def up_settled(c):
     return u if np.isfinite(u) else up_sharp(c)
 
 
+TANK = (20.0, 6.0)                       # the seed's numerical tank (width, depth) [m]
+
+
+def tank(c):
+    """(width, depth) of a ditching run's tank; runs before run.py recorded it used TANK"""
+    w = c.get("tank", {})
+    return (w.get("width", TANK[0]), w.get("depth", TANK[1]))
+
+
+def seed_tank(c):
+    """a refined run in the seed's tank: a point of the convergence series; runs in another tank
+    and uniform runs (levels 0) go to the tank table instead"""
+    return tank(c) == TANK and c["levels"] > 0
+
+
 def cost(c):
     """core-seconds (run time x ranks): 1- and 2-rank runs on one axis"""
     return c["wall"] * c.get("nprocs", 1)
@@ -191,8 +206,10 @@ def main(argv):
                          f"{c['U_P_sd']:.1f} | {abs(c['U_P'] / REF_VERTICAL - 1) * 100:.1f}% | "
                          f"{c['P12_max']/1e5:.1f} | {c['P12_filtered']/1e5:.1f} | {c['C_P']:.2f} | {walldiv(c)} |")
         lines.append("")
-    dit = sorted((c for n, c in cases.items() if n.startswith("dit")), key=lambda c: (c.get("dim", 2),
-                                                                                      c["alpha"], c["levels"]))
+    order = lambda c: (c.get("dim", 2), c["alpha"], c["levels"])
+    ditall = [c for n, c in cases.items() if n.startswith("dit")]
+    dit = sorted((c for c in ditall if seed_tank(c)), key=order)
+    other = sorted((c for c in ditall if not seed_tank(c)), key=lambda c: (tank(c), c["alpha"], c["dx_min"], c["levels"]))
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
@@ -214,6 +231,9 @@ def main(argv):
                          f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | {abs(c['U_P'] / ref - 1) * 100:.1f}% | "
                          f"{up_sharp(c):.2f} | {late} | {early} | {c['cp_last']:.2f} | {c['cp_pred']:.2f} | {setup_name(c)} |")
         lines.append("")
+    refs = seed_refs(dit, other)
+    if other:
+        lines += tank_table(other + refs)
     (outd / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
@@ -252,7 +272,99 @@ def main(argv):
     print(f"plot: {outd / 'error_vs_runtime.png'}")
     plot_current(vert, dit, outd / "error_vs_runtime_current.png", plt)
     plot_resolution(dit, outd / "resolution.png", plt)
+    if other:
+        plot_tanks(other + refs, outd / "tanks.png", plt)
     return 0
+
+
+def seed_refs(dit, other):
+    """for each pitch and dx_min of the tank table, the seed-tank run of the scheme as it stands
+    there (one_per_level's pick), as the table's and the plot's reference"""
+    keys = {(c["alpha"], round(c["dx_min"], 12)) for c in other}
+    pool = [c for c in dit if current_scheme(c) and (c["alpha"], round(c["dx_min"], 12)) in keys]
+    return [c for a in sorted({c["alpha"] for c in pool}) for c in one_per_level(c for c in pool if c["alpha"] == a)]
+
+
+def twin(c, runs):
+    """the run of the other kind (uniform against refined) at the same pitch, dx_min and tank;
+    None where there is none, or (a uniform run against two box layouts) more than one"""
+    o = [o for o in runs if o is not c and o["alpha"] == c["alpha"] and tank(o) == tank(c)
+         and abs(o["dx_min"] - c["dx_min"]) < 1e-12 and (o["levels"] == 0) != (c["levels"] == 0)]
+    return o[0] if len(o) == 1 else None
+
+
+def twin_difference(c, o):
+    """largest differences of the peaks past the first contact's transient between two runs on the
+    same probes: (|dt| [ms], |dC_p| / C_p)"""
+    if o is None or o["probes"] != c["probes"]:
+        return np.nan, np.nan
+    s = np.array(c["probes"], float)
+    pa, pb = np.array(c["peaks"], float) / Q_DITCH, np.array(o["peaks"], float) / Q_DITCH
+    m = root_probes(s, pa) & root_probes(s, pb)
+    ta, tb = np.array(c["peak_times"], float)[m], np.array(o["peak_times"], float)[m]
+    return float(np.nanmax(abs(ta - tb)) * 1e3), float(np.max(abs(pa[m] - pb[m]) / pb[m]))
+
+
+def tank_table(runs):
+    """ditching runs in other tanks than the seed's, and uniform runs (levels 0): what the tank and
+    what refinement do at one dx_min; the gain is against a uniform run in the same tank"""
+    lines = ["## Ditching: the tank, and refinement against a uniform run at the same dx_min", "",
+             "| pitch | tank (m) | levels | dx_min (mm) | particles | uniform in this tank | gain | ranks | steps | "
+             "run time (s) | particle-steps/s | U_P (m/s, whole row) | error vs seed SPH | C_p P4 / P8 / P16 | "
+             "against the other kind here: max peak-time difference (ms), max C_p difference |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in runs:
+        w, d = tank(c)
+        uni = w * d / c["dx_min"] ** 2
+        ref = REF_DITCH.get(c["alpha"], np.nan)
+        named = " / ".join(f"{c['named_cp'][k]:.2f}" if k in c.get("named_cp", {}) else "-" for k in ("P4", "P8", "P16"))
+        dt, dcp = twin_difference(c, twin(c, runs))
+        vs = f"{dt:.3f}, {dcp * 100:.1f}%" if np.isfinite(dt) else "-"
+        lines.append(f"| {c['alpha']:g} | {w:g} x {d:g}{' (seed)' if seed_tank(c) else ''} | {c['levels']} | {c['dx_min'] * 1e3:.4g} | {c['natoms']} | "
+                     f"{uni:.3g} | {uni / c['natoms']:.1f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
+                     f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | "
+                     f"{(c['U_P'] / ref - 1) * 100:+.1f}% | {named} | {vs} |")
+    return lines + [""]
+
+
+def plot_tanks(runs, path, plt):
+    """local peak speed and peak C_p along the plate for the runs of the tank table: refined
+    (filled; squares: the default boxes) and uniform (open) at one dx_min, one colour per tank and
+    dx_min (the seed's tank black); the speed axis is cut
+    at 0.6-1.5 times the seed's U_P (the first contact's transient lies above it)"""
+    fig, ax = plt.subplots(1, 2, figsize=(12, 6.4))
+    key = lambda c: (tank(c), c["dx_min"])
+    tanks = sorted({key(c) for c in runs if not seed_tank(c)})
+    for c in runs:
+        x, u, pk, _, _ = along_root(c)
+        x = x * c["dx_min"]
+        col = "k" if seed_tank(c) else f"C{tanks.index(key(c)) % 10}"
+        uni = c["levels"] == 0
+        lab = (f"{c['alpha']:g} deg, tank {tank(c)[0]:g} x {tank(c)[1]:g} m{' (seed)' if seed_tank(c) else ''}, "
+               f"dx_min {c['dx_min'] * 1e3:.4g} mm, "
+               + ("uniform" if uni else f"{c['levels']} levels, "
+                  + ("deep boxes" if layout(c) == DEEP_LAYOUT else "default boxes" if layout(c) == DEFAULT_LAYOUT
+                     else "boxes %g/%g/%g" % layout(c))))
+        for k, y in enumerate((u, pk)):
+            ax[k].plot(x, y, "--" if uni else "-", marker="s" if layout(c) == DEFAULT_LAYOUT and not uni else "o",
+                       mfc="none" if uni else col, color=col,
+                       ms=7 if uni else 4, lw=0.8, label=lab)
+    for alpha in sorted({c["alpha"] for c in runs}):
+        if alpha in REF_DITCH:
+            ax[0].axhline(REF_DITCH[alpha], color="k", ls="--", lw=0.8, label=f"seed SPH {REF_DITCH[alpha]} m/s")
+    refs = [REF_DITCH[a] for a in {c["alpha"] for c in runs} if a in REF_DITCH]
+    if refs:
+        ax[0].set_ylim(0.6 * min(refs), 1.5 * max(refs))
+    ax[0].set_ylabel("local peak speed [m/s] (secant over 0.1 m)")
+    ax[1].set_ylabel("C_p of the peak (3.8 mm sensor)")
+    for a in ax:
+        a.set_xlabel("s from the trailing edge [m]")
+        a.grid(True, alpha=0.3)
+    fig.suptitle("2D ditching: the tank, and refinement against a uniform run at the same dx_min", fontsize=10)
+    fig.tight_layout(rect=(0, 0.22, 1, 1))
+    fig.legend(*ax[0].get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=7)   # below: the data stay visible
+    fig.savefig(path, dpi=110)
+    print(f"plot: {path}")
 
 
 def s_sharp(c):

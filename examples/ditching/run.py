@@ -226,7 +226,8 @@ def main(argv=None):
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
-                   box=dict(margin=a.margin, below=a.below, nest=a.nest), separation=a.separation,
+                   box=dict(margin=a.margin, below=a.below, nest=a.nest), tank=dict(width=a.width, depth=a.depth),
+                   separation=a.separation,
                    walldiv=a.walldiv, cfl=a.cfl, skin=sc.skin, limiter=a.limiter or "minmod", dissipation=a.dissipation or "acoustic", shift_uref=sc.shift_speed,
                    peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))

@@ -127,3 +127,36 @@ def test_late_phase_skips_the_change_and_a_run_with_it_stands_for_its_level():
     short["regimes"] = dict(sharp=c["regimes"]["sharp"], ahead=dict(s=[0.45, 0.5], U_P=[np.nan] * 2))
     assert np.isnan(paper_report.up_late(short)) and paper_report.up_settled(short) == 22.0
     assert paper_report.one_per_level([short, c])[0] is c
+
+
+def test_runs_in_other_tanks_and_uniform_runs_get_their_own_table(tmp_path):
+    seed = ditching_case(levels=4)                                   # no 'tank' recorded: the seed's
+    seed.update(box=dict(margin=3.0, below=5.0, nest=3.0), separation=1e5, walldiv="mirror", peaks=[1.0] * 6)
+    apr = dict(ditching_case(levels=4), tank=dict(width=5.0, depth=1.0),
+               named_cp=dict(P4=1.0, P8=2.0, P16=3.0))
+    uni = dict(apr, levels=0, peak_times=[t + 2e-4 for t in apr["peak_times"]],
+               peaks=None, natoms=6000, wall=40.0)
+    s = np.array(apr["probes"])
+    apr["peaks"] = (paper_report.Q_DITCH * (1.0 + s)).tolist()
+    uni["peaks"] = (paper_report.Q_DITCH * (1.0 + s) * 1.02).tolist()   # 2% higher everywhere
+    assert paper_report.seed_tank(seed) and not paper_report.seed_tank(apr) and not paper_report.seed_tank(uni)
+    assert paper_report.twin(apr, [apr, uni]) is uni and paper_report.twin(seed, [seed, uni]) is None
+    dt, dcp = paper_report.twin_difference(apr, uni)
+    assert abs(dt - 0.2) < 1e-9 and abs(dcp - 0.02 / 1.02) < 1e-12
+    for name, c in (("dit10_4", seed), ("dit10_4_5x1", apr), ("dit10_u6_5x1", uni)):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "summary.json").write_text(json.dumps(c))
+    assert paper_report.main([str(tmp_path)]) == 0
+    text = (tmp_path / "report.md").read_text()
+    main_rows = [r for r in text.splitlines() if r.startswith("| 2D")]
+    assert len(main_rows) == 1                                       # only the seed-tank run
+    rows = [r.split("|") for r in text.splitlines() if r.startswith("| 10 | 5 x 1 |")]
+    assert len(rows) == 2
+    by_levels = {r[3].strip(): [x.strip() for x in r] for r in rows}
+    # the gain is against a uniform run in this tank: 5 m x 1 m / dx_min^2 over the particles
+    assert by_levels["4"][7] == f"{5.0 / (0.1 / 16) ** 2 / 1000:.1f}"
+    assert by_levels["0"][15] == "0.200, 2.0%" and by_levels["4"][15] == "0.200, 2.0%"
+    assert by_levels["4"][14] == "1.00 / 2.00 / 3.00"
+    # the seed-tank run of the scheme as it stands at that pitch and dx_min: the reference row
+    assert len([r for r in text.splitlines() if r.startswith("| 10 | 20 x 6 (seed) | 4 |")]) == 1
+    assert (tmp_path / "tanks.png").stat().st_size > 1000
