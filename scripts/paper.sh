@@ -96,14 +96,14 @@ run dit10_6_deep_lim examples/ditching/run.py --levels 6 --below 5 --smax 0.25 -
 # and refined in a 5 m x 1 m tank at 12.5 mm (3.5, 2.7 min) and 6.25 mm (35, 10 min); 4 levels in
 # 20 m x 1 m, 5 m x 6 m and 20 m x 12 m tanks (12, 11, 18 min); this machine ran about half as fast
 # that day as on 2026-12-14
-T51="--alpha 4 --smax 0.8 --width 5 --depth 1"
+T4="--alpha 4 --smax 0.8"; T51="$T4 --width 5 --depth 1"
 run dit4_u12_5x1 examples/ditching/run.py $T51 --levels 0 --dx0 0.0125
 run dit4_3_5x1 examples/ditching/run.py $T51 --levels 3 --below 5
 run dit4_u6_5x1 examples/ditching/run.py $T51 --levels 0 --dx0 0.00625
 run dit4_4_5x1 examples/ditching/run.py $T51 --levels 4 --below 5
-run dit4_4_20x1 examples/ditching/run.py --alpha 4 --smax 0.8 --levels 4 --below 5 --width 20 --depth 1
-run dit4_4_5x6 examples/ditching/run.py --alpha 4 --smax 0.8 --levels 4 --below 5 --width 5 --depth 6
-run dit4_4_20x12 examples/ditching/run.py --alpha 4 --smax 0.8 --levels 4 --below 5 --width 20 --depth 12
+run dit4_4_20x1 examples/ditching/run.py $T4 --levels 4 --below 5 --width 20 --depth 1
+run dit4_4_5x6 examples/ditching/run.py $T4 --levels 4 --below 5 --width 5 --depth 6
+run dit4_4_20x12 examples/ditching/run.py $T4 --levels 4 --below 5 --width 20 --depth 12
 # and at 10 deg, 12.5 mm, 6 m x 1.5 m, probes to 0.5 m: uniform, 3 levels with the default and the
 # deep boxes (8.4, 2.2, 3.2 min, 2 ranks alone, 2026-12-16)
 T10="--width 6 --depth 1.5"

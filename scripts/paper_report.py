@@ -113,6 +113,19 @@ def tank(c):
     return (w.get("width", TANK[0]), w.get("depth", TANK[1]))
 
 
+def uniform_particles(c):
+    """particles a uniform tank at the run's dx_min would hold: its water over dx_min^dim (3D: the
+    tank is run.py's --zwidth, 3 m, across the motion)"""
+    w, d = tank(c)
+    dim = c.get("dim", 2)
+    return w * d * (3.0 if dim == 3 else 1.0) / c["dx_min"] ** dim
+
+
+def point(c):
+    """pitch, tank and dx_min: runs at one such point compare refinement and tank directly"""
+    return (c["alpha"], tank(c), round(c["dx_min"], 12))
+
+
 def seed_tank(c):
     """a refined run in the seed's tank: a point of the convergence series; runs in another tank
     and uniform runs (levels 0) go to the tank table instead"""
@@ -174,12 +187,14 @@ def default_scheme(c):
 
 def setup_name(c):
     """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
-    m, b, n = layout(c)
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
-    sep = ", ".join([sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
-    if (m, b, n) == DEFAULT_LAYOUT:
-        return f"default boxes, {sep}"
-    return f"margin {m:g} R, {m + b:g} R below, nest {n:g}, {sep}"
+    return ", ".join([layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
+
+
+def layout_name(c):
+    """the refinement boxes of a run, in words"""
+    m, b, n = layout(c)
+    return "default boxes" if (m, b, n) == DEFAULT_LAYOUT else f"margin {m:g} R, {m + b:g} R below, nest {n:g}"
 
 
 def load(outd):
@@ -220,7 +235,7 @@ def main(argv):
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in dit:
             d = c.get("dim", 2)
-            uni = 20.0 * 6.0 * (3.0 if d == 3 else 1.0) / c["dx_min"] ** d
+            uni = uniform_particles(c)
             ref = REF_DITCH.get(c["alpha"], np.nan)
             early = f"{up_early(c):.2f}" if np.isfinite(up_early(c)) else "-"
             late = (f"{up_late(c):.2f} ({min(s_late(c)):g}-{max(s_late(c)):g} m)" if np.isfinite(up_late(c))
@@ -280,16 +295,15 @@ def main(argv):
 def seed_refs(dit, other):
     """for each pitch and dx_min of the tank table, the seed-tank run of the scheme as it stands
     there (one_per_level's pick), as the table's and the plot's reference"""
-    keys = {(c["alpha"], round(c["dx_min"], 12)) for c in other}
-    pool = [c for c in dit if current_scheme(c) and (c["alpha"], round(c["dx_min"], 12)) in keys]
+    keys = {(a, dx) for a, _, dx in map(point, other)}
+    pool = [c for c in dit if current_scheme(c) and (point(c)[0], point(c)[2]) in keys]
     return [c for a in sorted({c["alpha"] for c in pool}) for c in one_per_level(c for c in pool if c["alpha"] == a)]
 
 
 def twin(c, runs):
     """the run of the other kind (uniform against refined) at the same pitch, dx_min and tank;
     None where there is none, or (a uniform run against two box layouts) more than one"""
-    o = [o for o in runs if o is not c and o["alpha"] == c["alpha"] and tank(o) == tank(c)
-         and abs(o["dx_min"] - c["dx_min"]) < 1e-12 and (o["levels"] == 0) != (c["levels"] == 0)]
+    o = [o for o in runs if point(o) == point(c) and (o["levels"] == 0) != (c["levels"] == 0)]
     return o[0] if len(o) == 1 else None
 
 
@@ -315,7 +329,7 @@ def tank_table(runs):
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in runs:
         w, d = tank(c)
-        uni = w * d / c["dx_min"] ** 2
+        uni = uniform_particles(c)
         ref = REF_DITCH.get(c["alpha"], np.nan)
         named = " / ".join(f"{c['named_cp'][k]:.2f}" if k in c.get("named_cp", {}) else "-" for k in ("P4", "P8", "P16"))
         dt, dcp = twin_difference(c, twin(c, runs))
@@ -333,18 +347,15 @@ def plot_tanks(runs, path, plt):
     dx_min (the seed's tank black); the speed axis is cut
     at 0.6-1.5 times the seed's U_P (the first contact's transient lies above it)"""
     fig, ax = plt.subplots(1, 2, figsize=(12, 6.4))
-    key = lambda c: (tank(c), c["dx_min"])
-    tanks = sorted({key(c) for c in runs if not seed_tank(c)})
+    tanks = sorted({point(c) for c in runs if not seed_tank(c)})
     for c in runs:
         x, u, pk, _, _ = along_root(c)
         x = x * c["dx_min"]
-        col = "k" if seed_tank(c) else f"C{tanks.index(key(c)) % 10}"
+        col = "k" if seed_tank(c) else f"C{tanks.index(point(c)) % 10}"
         uni = c["levels"] == 0
         lab = (f"{c['alpha']:g} deg, tank {tank(c)[0]:g} x {tank(c)[1]:g} m{' (seed)' if seed_tank(c) else ''}, "
                f"dx_min {c['dx_min'] * 1e3:.4g} mm, "
-               + ("uniform" if uni else f"{c['levels']} levels, "
-                  + ("deep boxes" if layout(c) == DEEP_LAYOUT else "default boxes" if layout(c) == DEFAULT_LAYOUT
-                     else "boxes %g/%g/%g" % layout(c))))
+               + ("uniform" if uni else f"{c['levels']} levels, {layout_name(c)}"))
         for k, y in enumerate((u, pk)):
             ax[k].plot(x, y, "--" if uni else "-", marker="s" if layout(c) == DEFAULT_LAYOUT and not uni else "o",
                        mfc="none" if uni else col, color=col,
