@@ -73,6 +73,11 @@ run dit4_7_deep_08 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --sma
 run dit4_5_box_b5 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5
 run dit4_5_box_b13 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 13
 run dit4_5_box_n6 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --nest 6
+# the boxes along the plate (--boxes plate: a layer under the face instead of the water under the
+# plate's bounding box), 4 deg, 5 levels to 0.3 m (23 min, 1 rank, beside the axes run above, which
+# took 30 min then; 2026-12-16) and 7 levels to 0.25 m (2 ranks)
+run dit4_5_box_plate examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --boxes plate
+run dit4_7_plate examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.25 --tend 0.0066 --boxes plate
 # the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
 # each, two sharing the cores)
 run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer

@@ -145,14 +145,15 @@ def plot_vertical(ax, runs, label, fontsize):
         ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), e), fontsize=fontsize)
 
 
-DEFAULT_LAYOUT = (3.0, 0.0, 3.0)         # run.py's --margin, --below, --nest (older runs record none)
-DEEP_LAYOUT = (3.0, 5.0, 3.0)            # --below 5: the boxes 8 R deep under the plate (the series since 2026-12-13)
+DEFAULT_LAYOUT = (3.0, 0.0, 3.0, "axes")  # run.py's --margin, --below, --nest, --boxes (older runs record none)
+DEEP_LAYOUT = (3.0, 5.0, 3.0, "axes")     # --below 5: the boxes 8 R deep under the plate (the series since 2026-12-13)
 
 
 def layout(c):
-    """the refinement boxes of a ditching run: (margin, below, nest) in kernel radii"""
+    """the refinement boxes of a ditching run: (margin, below, nest) in kernel radii, and their
+    frame ('axes', or 'plate': along the face)"""
     b = c.get("box", {})
-    return tuple(b.get(k, d) for k, d in zip(("margin", "below", "nest"), DEFAULT_LAYOUT))
+    return tuple(b.get(k, d) for k, d in zip(("margin", "below", "nest", "frame"), DEFAULT_LAYOUT))
 
 
 def separation(c):
@@ -193,8 +194,10 @@ def setup_name(c):
 
 def layout_name(c):
     """the refinement boxes of a run, in words"""
-    m, b, n = layout(c)
-    return "default boxes" if (m, b, n) == DEFAULT_LAYOUT else f"margin {m:g} R, {m + b:g} R below, nest {n:g}"
+    m, b, n, f = layout(c)
+    if (m, b, n, f) == DEFAULT_LAYOUT:
+        return "default boxes"
+    return f"margin {m:g} R, {m + b:g} R below, nest {n:g}" + (", along the plate" if f == "plate" else "")
 
 
 def load(outd):

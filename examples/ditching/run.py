@@ -61,6 +61,9 @@ def main(argv=None):
                     help="the finest box exceeds the plate by this many finest kernel radii")
     ap.add_argument("--below", type=float, default=0.0,
                     help="the boxes reach this many more finest kernel radii below the plate")
+    ap.add_argument("--boxes", default="axes", choices=("axes", "plate"),
+                    help="refinement boxes along x and y around the plate's bounding box (axes), or "
+                         "along the plate, turned by the pitch (plate: a layer under the face)")
     ap.add_argument("--c0", type=float, default=1480.0)
     ap.add_argument("--limiter", default="", help="pair rsph limiter (default minmod)")
     ap.add_argument("--separation", type=float, default=1.0e5,
@@ -120,7 +123,7 @@ def main(argv=None):
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest, box_margin=a.margin, box_below=a.below, shift_uref=a.uref,
+                    box_nest=a.nest, box_margin=a.margin, box_below=a.below, box_frame=a.boxes, shift_uref=a.uref,
                     limiter=a.limiter, separation=a.separation, walldiv=a.walldiv, dissipation=a.dissipation, cfl=a.cfl, skin=a.skin,
                     restart_every=a.restart_every, resume=resume,
                     snapshots=a.snapshots if a.dim == 2 else 0)
@@ -226,7 +229,7 @@ def main(argv=None):
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
-                   box=dict(margin=a.margin, below=a.below, nest=a.nest), tank=dict(width=a.width, depth=a.depth),
+                   box=dict(margin=a.margin, below=a.below, nest=a.nest, frame=a.boxes), tank=dict(width=a.width, depth=a.depth),
                    separation=a.separation,
                    walldiv=a.walldiv, cfl=a.cfl, skin=sc.skin, limiter=a.limiter or "minmod", dissipation=a.dissipation or "acoustic", shift_uref=sc.shift_speed,
                    peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})

@@ -142,6 +142,10 @@ class PlateScene:
     box_nest: float = 3.0           # box l-1 exceeds box l by this many level-(l-1) kernel radii
     box_below: float = 0.0          # every box reaches this many more finest kernel radii below
     #                                 the plate (the flow under the wetted face, ditching)
+    box_frame: str = "axes"         # 'axes': boxes along x and y around the plate's bounding box;
+    #                                 'plate': along the plate (turned by alpha), so that the water
+    #                                 refined is a layer under the face, not all the water under
+    #                                 its bounding box
     restart_every: int = 0          # write restart files every this many steps (two, alternating)
     resume: str = ""                # continue from this restart file of an earlier run in 'out'
     balance: int = 0                # rebalance the ranks (fix balance rcb) every this many steps
@@ -161,9 +165,20 @@ class PlateScene:
         """the reference speed fix rsph/shift runs with (shift_uref, or the vertical speed U)"""
         return self.shift_uref or self.U
 
+    @property
+    def box_angle(self):
+        """the boxes' turn about z in degrees (fix rsph/apr box ... angle A)"""
+        if self.box_frame not in ("axes", "plate"):
+            raise ValueError(f"box_frame must be 'axes' or 'plate', got {self.box_frame!r}")
+        return self.alpha if self.box_frame == "plate" else 0.0
+
     def boxes(self):
-        """refinement boxes 1..levels (xlo xhi ylo yhi [zlo zhi]) at t = 0, nested around the plate"""
-        pts = self.plate_particles()[0]
+        """refinement boxes 1..levels (level, lo, hi) at t = 0, nested around the plate, in the
+        boxes' own axes (turned by box_angle about z)"""
+        a = math.radians(self.box_angle)
+        to_box = np.eye(self.dim)
+        to_box[:2, :2] = [[math.cos(a), math.sin(a)], [-math.sin(a), math.cos(a)]]
+        pts = self.plate_particles()[0] @ to_box.T
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         R = lambda l: self.layers * self.dx0 / 2 ** l     # kernel radius of level l
         out, m = [], self.box_margin * R(self.levels)
@@ -188,7 +203,8 @@ class PlateScene:
                 lims = f"{lo[0]:.10g} {hi[0]:.10g} {lo[1]:.10g} {hi[1]:.10g}"
             else:
                 lims = " ".join(f"{lo[a]:.10g} {hi[a]:.10g}" for a in range(3))
-            bx.append(f"box {l} {lims} body body")
+            turn = f" angle {self.box_angle:.10g}" if self.box_angle else ""
+            bx.append(f"box {l} {lims}{turn} body body")
         types = " ".join(map(str, self.fluid_types))
         return f"fix apr all rsph/apr types {types} " + " ".join(bx)
 

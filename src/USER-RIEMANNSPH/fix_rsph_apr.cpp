@@ -13,6 +13,7 @@
 #include "fix_rsph_integrate.h"
 #include "force.h"
 #include "group.h"
+#include "math_const.h"
 #include "modify.h"
 #include "pair_rsph.h"
 #include "update.h"
@@ -21,9 +22,11 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using MathConst::MY_PI;
 
 /* fix ID group rsph/apr types T0 T1 ... TL [every N] [buffer F]
-       box L xlo xhi ylo yhi [zlo zhi] [vel vx vy vz | body BODYID]   (one per level 1..L) */
+       box L xlo xhi ylo yhi [zlo zhi] [angle A] [vel vx vy vz | body BODYID]   (one per level 1..L)
+   with angle A the limits are along the axes turned by A degrees about z (a pitched plate's) */
 FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), every(10), buffer_factor(1.0), iflag(-1), nlevel(0), count_split(0),
     count_delete(0)
@@ -73,15 +76,35 @@ FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
           error->all(FLERR, "fix rsph/apr: box {} has hi <= lo along axis {}", l, a);
       }
       iarg += 2 + nb;
-      if (iarg < narg && strcmp(arg[iarg], "vel") == 0) {
-        if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rsph/apr box vel", error);
-        for (int a = 0; a < 3; a++) b.vel[a] = utils::numeric(FLERR, arg[iarg + 1 + a], false, lmp);
-        iarg += 4;
-      } else if (iarg < narg && strcmp(arg[iarg], "body") == 0) {
-        if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rsph/apr box body", error);
-        b.bodyid = arg[iarg + 1];
-        iarg += 2;
+      b.angle = 0.0;
+      bool moves = false;
+      // optional, in any order: angle A, vel vx vy vz | body BODYID
+      while (iarg < narg) {
+        if (strcmp(arg[iarg], "angle") == 0) {
+          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rsph/apr box angle", error);
+          const double deg = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          if (fabs(deg) > 90.0)
+            error->all(FLERR, "fix rsph/apr: box {} angle must be within [-90, 90] degrees, got {}", l,
+                       deg);
+          b.angle = deg * MY_PI / 180.0;
+          iarg += 2;
+        } else if (strcmp(arg[iarg], "vel") == 0 || strcmp(arg[iarg], "body") == 0) {
+          if (moves) error->all(FLERR, "fix rsph/apr: box {} takes one of vel and body, once", l);
+          moves = true;
+          if (arg[iarg][0] == 'v') {
+            if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rsph/apr box vel", error);
+            for (int a = 0; a < 3; a++) b.vel[a] = utils::numeric(FLERR, arg[iarg + 1 + a], false, lmp);
+            iarg += 4;
+          } else {
+            if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rsph/apr box body", error);
+            b.bodyid = arg[iarg + 1];
+            iarg += 2;
+          }
+        } else
+          break;
       }
+      b.ca = cos(b.angle);
+      b.sa = sin(b.angle);
     } else
       error->all(FLERR, "fix rsph/apr: unknown keyword '{}' (known: types, every, buffer, box)",
                  key);
@@ -180,23 +203,59 @@ void FixRsphApr::init()
     for (int a = 0; a < 3; a++) same = same && b.vel[a] == c.vel[a];
     if (!same) continue;
     const double m = b.buffer + pair->support * dxl[l - 1];
-    for (int a = 0; a < dim; a++)
-      if (b.lo[a] - m < c.lo[a] || b.hi[a] + m > c.hi[a])
-        error->all(FLERR, "fix rsph/apr: box {} with its buffer and a level-{} kernel radius ({:.6g}) "
-                   "must lie inside box {} (axis {})", l, l - 1, m, l - 1, a);
+    if (b.angle == c.angle) {
+      for (int a = 0; a < dim; a++)
+        if (b.lo[a] - m < c.lo[a] || b.hi[a] + m > c.hi[a])
+          error->all(FLERR, "fix rsph/apr: box {} with its buffer and a level-{} kernel radius ({:.6g}) "
+                     "must lie inside box {} (axis {})", l, l - 1, m, l - 1, a);
+      continue;
+    }
+    // turned against each other: every corner of box l grown by m inside box l-1 (both convex)
+    const double zero[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < (1 << dim); k++) {
+      double cr[3] = {0.0, 0.0, 0.0}, xw[3], xc[3];
+      for (int a = 0; a < dim; a++) cr[a] = (k >> a) & 1 ? b.hi[a] + m : b.lo[a] - m;
+      xw[0] = b.ca * cr[0] - b.sa * cr[1];    // box l's axes -> world
+      xw[1] = b.sa * cr[0] + b.ca * cr[1];
+      xw[2] = cr[2];
+      to_box_axes(l - 1, xw, zero, xc);
+      for (int a = 0; a < dim; a++)
+        if (xc[a] < c.lo[a] || xc[a] > c.hi[a])
+          error->all(FLERR, "fix rsph/apr: a corner of box {} (angle {:.6g}), with its buffer and a "
+                     "level-{} kernel radius ({:.6g}), lies outside box {} (angle {:.6g})",
+                     l, b.angle * 180.0 / MY_PI, l - 1, m, l - 1, c.angle * 180.0 / MY_PI);
+    }
   }
 }
 
-void FixRsphApr::current_box(int l, double *lo, double *hi) const
+void FixRsphApr::displacement(int l, double *d) const
 {
   const Box &b = boxes[l];
-  double d[3] = {0.0, 0.0, 0.0};
+  d[0] = d[1] = d[2] = 0.0;
   if (b.body) b.body->displacement(d);
   else {
     const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
     for (int a = 0; a < 3; a++) d[a] = b.vel[a] * t;
   }
+}
+
+// an axis-aligned box where it is now
+void FixRsphApr::current_box(int l, double *lo, double *hi) const
+{
+  const Box &b = boxes[l];
+  double d[3];
+  displacement(l, d);
   for (int a = 0; a < 3; a++) lo[a] = b.lo[a] + d[a], hi[a] = b.hi[a] + d[a];
+}
+
+// x, less the box's displacement d, in the box's own axes (turned by its angle about z)
+void FixRsphApr::to_box_axes(int l, const double *x, const double *d, double *xr) const
+{
+  const Box &b = boxes[l];
+  const double p0 = x[0] - d[0], p1 = x[1] - d[1];
+  xr[0] = b.ca * p0 + b.sa * p1;
+  xr[1] = -b.sa * p0 + b.ca * p1;
+  xr[2] = x[2] - d[2];
 }
 
 bool FixRsphApr::inside(const double *x, const double *lo, const double *hi, double grow) const
@@ -204,6 +263,17 @@ bool FixRsphApr::inside(const double *x, const double *lo, const double *hi, dou
   for (int a = 0; a < dim; a++)
     if (x[a] < lo[a] - grow || x[a] >= hi[a] + grow) return false;
   return true;
+}
+
+// is x inside box l grown by 'grow'? lo, hi: where an axis-aligned box is now; d: its displacement
+bool FixRsphApr::inside_box(int l, const double *x, const double *lo, const double *hi,
+                            const double *d, double grow) const
+{
+  const Box &b = boxes[l];
+  if (b.angle == 0.0) return inside(x, lo, hi, grow);
+  double xr[3];
+  to_box_axes(l, x, d, xr);
+  return inside(xr, b.lo, b.hi, grow);
 }
 
 void FixRsphApr::setup_pre_exchange()
@@ -223,8 +293,11 @@ void FixRsphApr::pre_exchange()
    in the same pass, so that one call refines through all the levels */
 void FixRsphApr::refine()
 {
-  std::vector<double> lo(3 * nlevel), hi(3 * nlevel);
-  for (int l = 1; l < nlevel; l++) current_box(l, &lo[3 * l], &hi[3 * l]);
+  std::vector<double> lo(3 * nlevel), hi(3 * nlevel), d(3 * nlevel);
+  for (int l = 1; l < nlevel; l++) {
+    current_box(l, &lo[3 * l], &hi[3 * l]);
+    displacement(l, &d[3 * l]);
+  }
   std::vector<char> del;
   int nnew = 0, ndel = 0;
   const int ndaughter = dim == 2 ? 4 : 8;
@@ -235,18 +308,19 @@ void FixRsphApr::refine()
     if (l < 0) continue;
     int *flag = atom->ivector[iflag];
     const double *x = atom->x[i];
-    if (l > 0 && !inside(x, &lo[3 * l], &hi[3 * l], boxes[l].buffer)) {
+    if (l > 0 && !inside_box(l, x, &lo[3 * l], &hi[3 * l], &d[3 * l], boxes[l].buffer)) {
       del[i] = 1;
       ndel++;
       continue;
     }
-    const bool in_own = l == 0 || inside(x, &lo[3 * l], &hi[3 * l], 0.0);
+    const bool in_own = l == 0 || inside_box(l, x, &lo[3 * l], &hi[3 * l], &d[3 * l], 0.0);
     const bool finer = l + 1 < nlevel;
-    const bool in_finer = finer && inside(x, &lo[3 * (l + 1)], &hi[3 * (l + 1)], 0.0);
+    const int f = 3 * (l + 1);
+    const bool in_finer = finer && inside_box(l + 1, x, &lo[f], &hi[f], &d[f], 0.0);
     // mothers split a fine spacing inside the outer edge of the buffer, so that all their
     // daughters (at +-dx_fine/2) start inside it
     const bool in_finer_buf =
-        finer && inside(x, &lo[3 * (l + 1)], &hi[3 * (l + 1)], boxes[l + 1].buffer - dxl[l + 1]);
+        finer && inside_box(l + 1, x, &lo[f], &hi[f], &d[f], boxes[l + 1].buffer - dxl[l + 1]);
     if (!in_own || in_finer) flag[i] |= PASSIVE;
     else flag[i] &= ~PASSIVE;
     if (!in_finer_buf) flag[i] &= ~SPLIT;

@@ -3,7 +3,8 @@
    Adaptive particle refinement in the manner of Barcarolo et al. (2014)
    and Chiron et al. (2018): nested boxes, level l with spacing dx0/2^l
    (one atom type per level), each box fixed, moving with a constant
-   velocity, or riding on a fix rsph/body.
+   velocity, or riding on a fix rsph/body; axis-aligned, or turned by a
+   fixed angle about z (a box along a pitched plate's face).
    * A level-l particle exists inside box l plus its buffer (width
      'buffer' x the kernel radius of level l-1, plus one of level l,
      around box l).
@@ -57,7 +58,10 @@ class FixRsphApr : public Fix {
 
  private:
   struct Box {
-    double lo[3], hi[3];       // at time 0 (or where the body was at its first setup)
+    double lo[3], hi[3];       // at time 0 (or where the body was at its first setup), in
+                               // the box's own axes: rotated by 'angle' about z
+    double angle;              // radians (0: axis-aligned)
+    double ca, sa;             // its cosine and sine
     double vel[3];
     std::string bodyid;
     class FixRsphBody *body;
@@ -76,7 +80,11 @@ class FixRsphApr : public Fix {
   std::vector<bigint> census;  // active, passive particles of each level after the last update
 
   void current_box(int l, double *lo, double *hi) const;
+  void displacement(int l, double *d) const;
   bool inside(const double *x, const double *lo, const double *hi, double grow) const;
+  bool inside_box(int l, const double *x, const double *lo, const double *hi, const double *d,
+                  double grow) const;
+  void to_box_axes(int l, const double *x, const double *d, double *xr) const;
   void refine();
 };
 

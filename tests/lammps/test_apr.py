@@ -13,8 +13,10 @@ LMP = os.environ.get("RSPH_LMP", "lmp")
 PLUGIN = ROOT / "build" / "riemannsphplugin.so"
 
 
-def tank(L, nx=10, vbox=0.0, boxes=((0.3, 0.7, 0.2, 0.6),), c0=40.0, extra="", apr_extra="", ride=None):
-    """A tank 1 m x 1 m of still water (level 0 spacing 1/nx) with len(boxes) nested levels."""
+def tank(L, nx=10, vbox=0.0, boxes=((0.3, 0.7, 0.2, 0.6),), c0=40.0, extra="", apr_extra="", ride=None,
+         angle=None):
+    """A tank 1 m x 1 m of still water (level 0 spacing 1/nx) with len(boxes) nested levels
+    (turned by angle degrees about z when given)."""
     dx = 1.0 / nx
     nl = len(boxes)
     types = [1] + [3 + k for k in range(nl)]
@@ -22,7 +24,8 @@ def tank(L, nx=10, vbox=0.0, boxes=((0.3, 0.7, 0.2, 0.6),), c0=40.0, extra="", a
                        enumerate(types))
     eos = " ".join(f"eos {t} 1000 {c0} 7 0" for t in types)
     move = f"body {ride}" if ride else f"vel {vbox} 0 0"
-    bx = " ".join(f"box {k + 1} {' '.join(map(str, b))} {move}" for k, b in enumerate(boxes))
+    turn = "" if angle is None else f"angle {angle} "
+    bx = " ".join(f"box {k + 1} {' '.join(map(str, b))} {turn}{move}" for k, b in enumerate(boxes))
     L.commands_string(f"""
 units si
 dimension 2
@@ -117,6 +120,60 @@ def test_moving_box_refines_ahead_and_derefines_behind(lmp):
     assert abs(lmp.extract_fix("int", 0, 1, 0) / m0 - 1) < 1e-8
 
 
+def flags_by_id(L):
+    n = L.extract_global("nlocal")
+    return np.array(L.numpy.extract_atom("i_rsph_apr")[:n])[np.argsort(L.numpy.extract_atom("id")[:n])]
+
+
+def box_axes(x, deg):
+    """positions in the axes of a box turned by deg about z"""
+    a = np.radians(deg)
+    return np.column_stack([np.cos(a) * x[:, 0] + np.sin(a) * x[:, 1], -np.sin(a) * x[:, 0] + np.cos(a) * x[:, 1]])
+
+
+def test_box_turned_90_degrees_is_the_axis_box_it_names(lmp):
+    # in axes turned by 90 deg, x' = y and y' = -x: x' in [0.2, 0.6], y' in [-0.7, -0.3] is the
+    # box x in [0.3, 0.7], y in [0.2, 0.6] of test_split_keeps_mass_and_momentum (a wrong sign
+    # would put it outside the tank, with nothing refined)
+    types = tank(lmp, boxes=((0.2, 0.6, -0.7, -0.3),), angle=90)
+    lmp.command("run 0")
+    s, v = state(lmp), apr_vector(lmp, 1)
+    assert v[0] == np.sum(s["type"] == types[1]) == 4 * np.sum(s["type"] == 1)
+    assert v[4] == 64
+
+
+def test_turned_box_refines_the_turned_region_and_keeps_the_mass(lmp):
+    # a box 0.5 m x 0.2 m turned by 30 deg through the middle of the tank, moving at 1 m/s
+    deg, lo, hi, vb = 30.0, np.array([0.35, -0.15]), np.array([0.85, 0.05]), 1.0
+    types = tank(lmp, nx=20, boxes=((lo[0], hi[0], lo[1], hi[1]),), angle=deg, vbox=vb, c0=40.0)
+    lmp.command("run 0")
+    m0 = lmp.extract_fix("int", 0, 1, 0)
+    n0 = np.sum(state(lmp)["type"] == 1)
+    errs = []
+    for k in range(30):
+        lmp.command("run 5")        # fix rsph/apr updates every 5 steps
+        t = lmp.extract_global("atime")
+        s, flag = state(lmp), flags_by_id(lmp)
+        xr = box_axes(s["x"][:, :2] - [vb * t, 0.0], deg)
+        inbox = ((xr >= lo) & (xr < hi)).all(axis=1)
+        fine, coarse, act = s["type"] == types[1], s["type"] == 1, (flag & 1) == 0
+        assert (fine & inbox).sum() == pytest.approx(0.5 * 0.2 / 0.025 ** 2, abs=2)    # 160
+        # the active particles tile the water once: fine ones inside the box, coarse ones outside
+        assert (act[fine] == inbox[fine]).all() and (act[coarse] != inbox[coarse]).all()
+        # no fine particle farther out than the buffer (a coarse and a fine kernel radius)
+        grow = 4 * 0.05 + 4 * 0.025
+        assert ((xr[fine] >= lo - grow) & (xr[fine] < hi + grow)).all()
+        errs.append(lmp.extract_fix("int", 0, 1, 0) / m0 - 1)
+    assert t * vb > 0.1                          # the box has moved on by two coarse spacings
+    # The edges cut the lattice at 30 deg, so a mother and her 4 daughters cross them at
+    # different instants: the active mass is off by whole daughters (a quarter of a coarse
+    # particle, 1/(4 n0) of the tank) while they do, and by nothing else.
+    md = 1.0 / (4 * n0)
+    whole = np.round(np.array(errs) / md)
+    np.testing.assert_allclose(errs, whole * md, atol=1e-5)   # measured: within 3e-6
+    assert np.abs(whole).max() <= 12 and (whole == 0).sum() >= len(errs) // 3   # measured: 9; 14 of 30
+
+
 def run_lmp(nprocs, out):
     out.mkdir(parents=True, exist_ok=True)
     cmd = [LMP, "-in", str(DAMBREAK), "-log", "none", "-screen", "none", "-var", "plugin", str(PLUGIN),
@@ -192,6 +249,8 @@ fix int all rsph/integrate eos 1 1000 10 7 0 eos 3 1000 10 7 0 wall 2
     ("fix a all rsph/apr types 1 box 1 0 1 0 1", "at least 2"),
     ("fix a all rsph/apr types 1 3 box 1 0.5 0.2 0 1", "hi <= lo"),
     ("fix a all rsph/apr types 1 3 box 1 0 1 0 1 nonsense", "unknown keyword"),
+    ("fix a all rsph/apr types 1 3 box 1 0 1 0 1 angle 120", "within [-90, 90]"),
+    ("fix a all rsph/apr types 1 3 box 1 0 1 0 1 vel 1 0 0 vel 1 0 0", "one of vel and body"),
     ("fix a all rsph/apr types 1 9 box 1 0 1 0 1", "does not exist"),
     ("fix a all rsph/apr types 1 3 4 box 2 0 1 0 1", "box 1 is missing"),
 ])
@@ -204,6 +263,9 @@ def test_bad_apr_syntax(cmd, word):
     ("fix a all rsph/apr types 1 2 box 1 0 1 0 1", "wall type"),
     ("pair_coeff 4 4 0.05\nfix a all rsph/apr types 1 4 box 1 0 1 0 1", "no EOS"),
     ("fix a all rsph/apr types 1 3 box 1 0 1 0 1 body nobody", "not a fix rsph/body"),
+    # a box turned by 45 deg inside an axis-aligned one that holds it unturned, not turned
+    ("pair_coeff 4 4 0.025\nfix int all rsph/integrate eos 1 1000 10 7 0 eos 3 1000 10 7 0 eos 4 1000 10 7 0 wall 2\n"
+     "fix a all rsph/apr types 1 3 4 box 1 -1 2 -1 2 box 2 0 1 0 1 angle 45", "a corner of box 2"),
 ])
 def test_bad_apr_setup(cmd, word):
     assert word in error_of(cmd + "\ncreate_atoms 1 single 0.5 0.5 0\nset group all volume 0.01\n"

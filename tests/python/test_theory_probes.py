@@ -125,6 +125,28 @@ def test_plate_boxes_nest_and_deepen_below():
         assert (lo < lo_in).all() and (hi > hi_in).all()
 
 
+def test_plate_boxes_lie_along_the_face():
+    from riemannsph.scenes import PlateScene
+    kw = dict(L=1.0, alpha=4.0, dx=0.00625, levels=4, width=20.0, edge_x=-8.0, box_below=5.0)
+    sc = PlateScene(box_frame="plate", **kw)
+    assert sc.box_angle == 4.0 and PlateScene(**kw).box_angle == 0.0
+    pts = sc.plate_particles()[0]
+    a = np.radians(4.0)
+    along = pts @ [np.cos(a), np.sin(a)]
+    normal = pts @ [-np.sin(a), np.cos(a)]          # from the face into the plate
+    R = 4 * 0.00625
+    fine = sc.boxes()[-1]
+    # the finest box is the plate's own extent along the face plus the margin, and reaches
+    # margin + below finest kernel radii under the face
+    assert fine[1][0] == pytest.approx(along.min() - 3 * R) and fine[2][0] == pytest.approx(along.max() + 3 * R)
+    assert fine[1][1] == pytest.approx(normal.min() - 8 * R) and fine[2][1] == pytest.approx(normal.max() + 3 * R)
+    for (_, lo, hi), (_, lo_in, hi_in) in zip(sc.boxes()[:-1], sc.boxes()[1:]):
+        assert (lo < lo_in).all() and (hi > hi_in).all()
+    assert " angle 4 body body" in sc.apr_commands() and " angle" not in PlateScene(**kw).apr_commands()
+    with pytest.raises(ValueError, match="box_frame"):
+        PlateScene(box_frame="tilted", **kw).boxes()
+
+
 def test_first_contact_mask_and_passed_peaks():
     t = np.linspace(0.0, 1.0, 11)
     P = np.ones((11, 2))
