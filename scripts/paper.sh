@@ -78,6 +78,8 @@ run dit4_5_box_n6 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --bel
 # took 30 min then; 2026-12-16) and 7 levels to 0.25 m (2 ranks)
 run dit4_5_box_plate examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --boxes plate
 run dit4_7_plate examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.25 --tend 0.0066 --boxes plate
+# and at 10 deg, 4 levels to 0.5 m (48 min, 1 rank, beside a 2-rank run and the CI: not a timing)
+run dit10_4_plate examples/ditching/run.py --levels 4 --below 5 --boxes plate
 # the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
 # each, two sharing the cores)
 run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer
