@@ -75,7 +75,8 @@ run dit4_5_box_b13 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --be
 run dit4_5_box_n6 examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --nest 6
 # the boxes along the plate (--boxes plate: a layer under the face instead of the water under the
 # plate's bounding box), 4 deg, 5 levels to 0.3 m (23 min, 1 rank, beside the axes run above, which
-# took 30 min then; 2026-12-16) and 7 levels to 0.25 m (2 ranks)
+# took 30 min then; 2026-12-16) and 7 levels to 0.25 m (96 min on 2 ranks, most of it sharing the
+# cores; half the run time per step of the axis boxes, measured beside each other)
 run dit4_5_box_plate examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --boxes plate
 run dit4_7_plate examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.25 --tend 0.0066 --boxes plate
 # and at 10 deg, 4 levels to 0.5 m (48 min, 1 rank, beside a 2-rank run and the CI: not a timing)
