@@ -91,15 +91,14 @@ FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
         } else if (strcmp(arg[iarg], "vel") == 0 || strcmp(arg[iarg], "body") == 0) {
           if (moves) error->all(FLERR, "fix rsph/apr: box {} takes one of vel and body, once", l);
           moves = true;
-          if (arg[iarg][0] == 'v') {
-            if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rsph/apr box vel", error);
+          const bool vel = strcmp(arg[iarg], "vel") == 0;
+          if (iarg + (vel ? 4 : 2) > narg)
+            utils::missing_cmd_args(FLERR, std::string("fix rsph/apr box ") + arg[iarg], error);
+          if (vel)
             for (int a = 0; a < 3; a++) b.vel[a] = utils::numeric(FLERR, arg[iarg + 1 + a], false, lmp);
-            iarg += 4;
-          } else {
-            if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rsph/apr box body", error);
+          else
             b.bodyid = arg[iarg + 1];
-            iarg += 2;
-          }
+          iarg += vel ? 4 : 2;
         } else
           break;
       }
@@ -228,24 +227,18 @@ void FixRsphApr::init()
   }
 }
 
-void FixRsphApr::displacement(int l, double *d) const
+FixRsphApr::Placed FixRsphApr::placed(int l) const
 {
   const Box &b = boxes[l];
-  d[0] = d[1] = d[2] = 0.0;
-  if (b.body) b.body->displacement(d);
+  Placed p;
+  for (int a = 0; a < 3; a++) p.d[a] = 0.0;
+  if (b.body) b.body->displacement(p.d);
   else {
     const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-    for (int a = 0; a < 3; a++) d[a] = b.vel[a] * t;
+    for (int a = 0; a < 3; a++) p.d[a] = b.vel[a] * t;
   }
-}
-
-// an axis-aligned box where it is now
-void FixRsphApr::current_box(int l, double *lo, double *hi) const
-{
-  const Box &b = boxes[l];
-  double d[3];
-  displacement(l, d);
-  for (int a = 0; a < 3; a++) lo[a] = b.lo[a] + d[a], hi[a] = b.hi[a] + d[a];
+  for (int a = 0; a < 3; a++) p.lo[a] = b.lo[a] + p.d[a], p.hi[a] = b.hi[a] + p.d[a];
+  return p;
 }
 
 // x, less the box's displacement d, in the box's own axes (turned by its angle about z)
@@ -265,14 +258,13 @@ bool FixRsphApr::inside(const double *x, const double *lo, const double *hi, dou
   return true;
 }
 
-// is x inside box l grown by 'grow'? lo, hi: where an axis-aligned box is now; d: its displacement
-bool FixRsphApr::inside_box(int l, const double *x, const double *lo, const double *hi,
-                            const double *d, double grow) const
+// is x inside box l (placed at p) grown by 'grow'?
+bool FixRsphApr::inside_box(int l, const double *x, const Placed &p, double grow) const
 {
   const Box &b = boxes[l];
-  if (b.angle == 0.0) return inside(x, lo, hi, grow);
+  if (b.angle == 0.0) return inside(x, p.lo, p.hi, grow);
   double xr[3];
-  to_box_axes(l, x, d, xr);
+  to_box_axes(l, x, p.d, xr);
   return inside(xr, b.lo, b.hi, grow);
 }
 
@@ -293,11 +285,8 @@ void FixRsphApr::pre_exchange()
    in the same pass, so that one call refines through all the levels */
 void FixRsphApr::refine()
 {
-  std::vector<double> lo(3 * nlevel), hi(3 * nlevel), d(3 * nlevel);
-  for (int l = 1; l < nlevel; l++) {
-    current_box(l, &lo[3 * l], &hi[3 * l]);
-    displacement(l, &d[3 * l]);
-  }
+  std::vector<Placed> at(nlevel);
+  for (int l = 1; l < nlevel; l++) at[l] = placed(l);
   std::vector<char> del;
   int nnew = 0, ndel = 0;
   const int ndaughter = dim == 2 ? 4 : 8;
@@ -308,19 +297,18 @@ void FixRsphApr::refine()
     if (l < 0) continue;
     int *flag = atom->ivector[iflag];
     const double *x = atom->x[i];
-    if (l > 0 && !inside_box(l, x, &lo[3 * l], &hi[3 * l], &d[3 * l], boxes[l].buffer)) {
+    if (l > 0 && !inside_box(l, x, at[l], boxes[l].buffer)) {
       del[i] = 1;
       ndel++;
       continue;
     }
-    const bool in_own = l == 0 || inside_box(l, x, &lo[3 * l], &hi[3 * l], &d[3 * l], 0.0);
+    const bool in_own = l == 0 || inside_box(l, x, at[l], 0.0);
     const bool finer = l + 1 < nlevel;
-    const int f = 3 * (l + 1);
-    const bool in_finer = finer && inside_box(l + 1, x, &lo[f], &hi[f], &d[f], 0.0);
+    const bool in_finer = finer && inside_box(l + 1, x, at[l + 1], 0.0);
     // mothers split a fine spacing inside the outer edge of the buffer, so that all their
     // daughters (at +-dx_fine/2) start inside it
     const bool in_finer_buf =
-        finer && inside_box(l + 1, x, &lo[f], &hi[f], &d[f], boxes[l + 1].buffer - dxl[l + 1]);
+        finer && inside_box(l + 1, x, at[l + 1], boxes[l + 1].buffer - dxl[l + 1]);
     if (!in_own || in_finer) flag[i] |= PASSIVE;
     else flag[i] &= ~PASSIVE;
     if (!in_finer_buf) flag[i] &= ~SPLIT;

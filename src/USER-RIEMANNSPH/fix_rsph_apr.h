@@ -79,11 +79,12 @@ class FixRsphApr : public Fix {
   bigint count_split, count_delete;
   std::vector<bigint> census;  // active, passive particles of each level after the last update
 
-  void current_box(int l, double *lo, double *hi) const;
-  void displacement(int l, double *d) const;
+  struct Placed {               // box l where it is now: its displacement d since it was given,
+    double d[3], lo[3], hi[3];   // and its limits lo + d, hi + d (used when it is not turned)
+  };
+  Placed placed(int l) const;
   bool inside(const double *x, const double *lo, const double *hi, double grow) const;
-  bool inside_box(int l, const double *x, const double *lo, const double *hi, const double *d,
-                  double grow) const;
+  bool inside_box(int l, const double *x, const Placed &p, double grow) const;
   void to_box_axes(int l, const double *x, const double *d, double *xr) const;
   void refine();
 };
