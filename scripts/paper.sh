@@ -88,6 +88,10 @@ run dit10_4_plate_b85 examples/ditching/run.py --levels 4 --below 8.5 --boxes pl
 # two sharing the cores; 2026-12-16)
 run dit4_4_wallmuscl examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0.5 --wallstate muscl
 run dit4_4_cfl02 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0.5 --cfl 0.2
+# a softer water as a cheaper proxy for the root speed (3.5x and 2.4x fewer steps): 4 deg, 4 levels,
+# probes to 0.5 m (4, 5 min, 1 rank, two sharing the cores; 2026-12-16)
+run dit4_4_c400 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0.5 --c0 400
+run dit4_4_c600 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0.5 --c0 600
 # the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
 # each, two sharing the cores)
 run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer

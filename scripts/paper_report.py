@@ -168,15 +168,17 @@ def walldiv(c):
     return c.get("walldiv", "body")
 
 
-# pair rsph's limiter and dissipation and the ditching run's shifting speed (its vertical speed V); runs before
+# pair rsph's limiter and dissipation, the ditching run's shifting speed (its vertical speed V) and its
+# sound speed (the real one; a softer water is a cheaper proxy, not a point of a series); runs before
 # 2026-12-14 record neither and used these (nor the dissipation, before 2026-12-15)
-DEFAULT_SCHEME = dict(limiter="minmod", shift_uref=1.5, dissipation="acoustic", wallstate="particle")
+DEFAULT_SCHEME = dict(limiter="minmod", shift_uref=1.5, dissipation="acoustic", wallstate="particle", c0=1480.0)
 
 
 def scheme_changes(c):
     """the scheme settings of a run that differ from DEFAULT_SCHEME, in words"""
     words = dict(limiter=lambda v: f"limiter {v}", shift_uref=lambda v: f"shift uref {v:g} m/s",
-                 dissipation=lambda v: f"dissipation {v}", wallstate=lambda v: f"wallstate {v}")
+                 dissipation=lambda v: f"dissipation {v}", wallstate=lambda v: f"wallstate {v}",
+                 c0=lambda v: f"c0 {v:g} m/s")
     return [words[k](c[k]) for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
 
 

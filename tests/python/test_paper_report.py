@@ -85,6 +85,11 @@ def test_sensitivity_runs_are_named_and_kept_out_of_the_convergence_series():
     assert paper_report.setup_name(c).endswith("walldiv mirror, wallstate muscl")
     c.update(wallstate="particle")
     assert paper_report.default_scheme(c)
+    c.update(c0=400.0)                                               # a softer water: a proxy run
+    assert not paper_report.default_scheme(c)
+    assert paper_report.setup_name(c).endswith("walldiv mirror, c0 400 m/s")
+    c.update(c0=1480.0)
+    assert paper_report.default_scheme(c)
 
 
 def test_convergence_series_keeps_one_run_per_level_the_farthest_then_the_cheapest():
