@@ -480,6 +480,23 @@ def along_root(c):
     return s / c["dx_min"], u, pk, ahead, lead
 
 
+def long_variant(c):
+    """a 2D ditching run out to 0.75 m or more that differs from the scheme as it stands only by its
+    boxes (along the plate) or its sound speed (a softer water, the cheaper proxy): drawn dashed
+    beside the series in the resolution plot, where the far probes are"""
+    changes = [k for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
+    return (c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
+            and separation(c) >= 0 and layout(c)[:3] == DEEP_LAYOUT[:3] and changes in ([], ["c0"])
+            and not current_scheme(c) and c.get("s_last", 0.0) >= 0.75 and "peaks" in c)
+
+
+def variant_name(c):
+    """what a long_variant run changes, in words"""
+    words = (["boxes along the plate"] if layout(c)[3] == "plate" else []) + \
+        ([f"c0 {c['c0']:g} m/s"] if c.get("c0", 1480.0) != 1480.0 else [])
+    return ", ".join(words)
+
+
 def plot_resolution(dit, path, plt):
     """local peak speed and peak C_p along the plate against s/dx_min, every 2D run of the scheme
     as it stands: the flow from the trailing edge's first contact is self-similar (no length scale
@@ -500,6 +517,13 @@ def plot_resolution(dit, path, plt):
                 ax[row, j].plot(x[~ahead], y[~ahead], "o", color=col, label=lab if row == 0 else None)
                 ax[row, j].plot(x[ahead], y[ahead], "o", color=col, mfc="none",
                                 label="  wetted front ahead of the peak" if row == 0 and ahead.any() else None)
+        for c in sorted((c for c in dit if long_variant(c) and c["alpha"] == alpha), key=lambda c: c["levels"]):
+            x, u, pk, ahead, lead = along_root(c)
+            col = f"C{c['levels'] % 10}"
+            lab = f"{c['levels']} levels ({c['dx_min'] * 1e3:.4g} mm), {variant_name(c)}"
+            for row, y in ((0, u), (1, pk), (2, lead)):
+                ax[row, j].plot(x, y, "--", color=col, lw=0.8)
+                ax[row, j].plot(x, y, "s", color=col, mfc="none", ms=4, label=lab if row == 0 else None)
         for ref, ls, name in ((REF_DITCH[alpha], "--", "seed SPH"), (POT_DITCH[alpha], ":", "potential flow")):
             ax[0, j].axhline(ref, color="k", ls=ls, lw=0.8, label=f"{name} {ref} m/s")
             cp = (40.0 + ref) ** 2 / (40.0 ** 2 + 1.5 ** 2)

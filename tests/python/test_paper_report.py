@@ -170,3 +170,20 @@ def test_runs_in_other_tanks_and_uniform_runs_get_their_own_table(tmp_path):
     # the seed-tank run of the scheme as it stands at that pitch and dx_min: the reference row
     assert len([r for r in text.splitlines() if r.startswith("| 10 | 20 x 6 (seed) | 4 |")]) == 1
     assert (tmp_path / "tanks.png").stat().st_size > 1000
+
+
+def test_long_runs_with_plate_boxes_or_a_softer_water_are_the_dashed_variants():
+    c = ditching_case()
+    c.update(box=dict(margin=3.0, below=5.0, nest=3.0), separation=1e5, walldiv="mirror",
+             s_last=0.8, peaks=[1e6] * 6)
+    assert paper_report.current_scheme(c) and not paper_report.long_variant(c)   # a solid line
+    c["box"]["frame"] = "plate"
+    assert paper_report.long_variant(c)
+    assert paper_report.variant_name(c) == "boxes along the plate"
+    c.update(c0=400.0)
+    assert paper_report.long_variant(c)
+    assert paper_report.variant_name(c) == "boxes along the plate, c0 400 m/s"
+    c.update(limiter="vanleer")                    # a scheme change: not a variant of the series
+    assert not paper_report.long_variant(c)
+    c.update(limiter="minmod", s_last=0.5)         # too short to add far probes
+    assert not paper_report.long_variant(c)
