@@ -92,6 +92,9 @@ run dit4_4_cfl02 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 
 # probes to 0.5 m (4, 5 min, 1 rank, two sharing the cores; 2026-12-16)
 run dit4_4_c400 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0.5 --c0 400
 run dit4_4_c600 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0.5 --c0 600
+# ... which at 7 levels is not one: along the plate to 14.7 ms (the root at 0.55 m, 704 dx_min), 93 min
+# on 2 ranks alone (2026-12-16)
+run dit4_7_plate_c400 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.8 --tend 0.0147 --boxes plate --c0 400
 # the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
 # each, two sharing the cores)
 run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer

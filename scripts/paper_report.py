@@ -481,13 +481,13 @@ def along_root(c):
 
 
 def long_variant(c):
-    """a 2D ditching run out to 0.75 m or more that differs from the scheme as it stands only by its
-    boxes (along the plate) or its sound speed (a softer water, the cheaper proxy): drawn dashed
+    """a 2D ditching run out to 500 dx_min or more that differs from the scheme as it stands only by
+    its boxes (along the plate) or its sound speed (a softer water, the cheaper proxy): drawn dashed
     beside the series in the resolution plot, where the far probes are"""
     changes = [k for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
     return (c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
             and separation(c) >= 0 and layout(c)[:3] == DEEP_LAYOUT[:3] and changes in ([], ["c0"])
-            and not current_scheme(c) and c.get("s_last", 0.0) >= 0.75 and "peaks" in c)
+            and not current_scheme(c) and c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 and "peaks" in c)
 
 
 def variant_name(c):

@@ -185,5 +185,5 @@ def test_long_runs_with_plate_boxes_or_a_softer_water_are_the_dashed_variants():
     assert paper_report.variant_name(c) == "boxes along the plate, c0 400 m/s"
     c.update(limiter="vanleer")                    # a scheme change: not a variant of the series
     assert not paper_report.long_variant(c)
-    c.update(limiter="minmod", s_last=0.5)         # too short to add far probes
+    c.update(limiter="minmod", s_last=0.5)         # 320 dx_min: too short to add far probes
     assert not paper_report.long_variant(c)
