@@ -95,6 +95,8 @@ run dit4_4_c600 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0
 # ... which at 7 levels is not one: along the plate to 14.7 ms (the root at 0.55 m, 704 dx_min), 93 min
 # on 2 ranks alone (2026-12-16)
 run dit4_7_plate_c400 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.8 --tend 0.0147 --boxes plate --c0 400
+# and 6 levels to 0.5 m, against dit4_6_plate_p16 (29 min on 2 ranks, half of it beside the tests)
+run dit4_6_plate_c400 examples/ditching/run.py --alpha 4 --levels 6 --below 5 --boxes plate --smax 0.5 --tend 0.014 --c0 400
 # the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
 # each, two sharing the cores)
 run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer
