@@ -174,12 +174,17 @@ def walldiv(c):
 DEFAULT_SCHEME = dict(limiter="minmod", shift_uref=1.5, dissipation="acoustic", wallstate="particle", c0=1480.0)
 
 
+def changed_settings(c):
+    """the keys of DEFAULT_SCHEME a run sets otherwise"""
+    return [k for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
+
+
 def scheme_changes(c):
     """the scheme settings of a run that differ from DEFAULT_SCHEME, in words"""
     words = dict(limiter=lambda v: f"limiter {v}", shift_uref=lambda v: f"shift uref {v:g} m/s",
                  dissipation=lambda v: f"dissipation {v}", wallstate=lambda v: f"wallstate {v}",
                  c0=lambda v: f"c0 {v:g} m/s")
-    return [words[k](c[k]) for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
+    return [words[k](c[k]) for k in changed_settings(c)]
 
 
 def default_scheme(c):
@@ -411,11 +416,17 @@ def one_per_level(runs):
     return [best[k] for k in sorted(best)]
 
 
+def seed_setup_deep(c):
+    """a 2D ditching run at dx0 = 100 mm with walldiv mirror, separation and the boxes 8 R deep
+    under the plate (along the axes or along the plate)"""
+    return (c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
+            and separation(c) >= 0 and layout(c)[:3] == DEEP_LAYOUT[:3])
+
+
 def current_scheme(c):
     """a 2D ditching run of the scheme as it stands: dx0 = 100 mm, walldiv mirror, separation,
     boxes deep under the plate, the default limiter, dissipation and shifting"""
-    return (c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
-            and separation(c) >= 0 and layout(c) == DEEP_LAYOUT and default_scheme(c))
+    return seed_setup_deep(c) and layout(c) == DEEP_LAYOUT and default_scheme(c)
 
 
 def plot_current(vert, dit, path, plt):
@@ -484,17 +495,13 @@ def long_variant(c):
     """a 2D ditching run out to 500 dx_min or more that differs from the scheme as it stands only by
     its boxes (along the plate) or its sound speed (a softer water, the cheaper proxy): drawn dashed
     beside the series in the resolution plot, where the far probes are"""
-    changes = [k for k, d in DEFAULT_SCHEME.items() if c.get(k, d) != d]
-    return (c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
-            and separation(c) >= 0 and layout(c)[:3] == DEEP_LAYOUT[:3] and changes in ([], ["c0"])
-            and not current_scheme(c) and c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 and "peaks" in c)
+    return (seed_setup_deep(c) and changed_settings(c) in ([], ["c0"]) and not current_scheme(c)
+            and c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 and "peaks" in c)
 
 
 def variant_name(c):
     """what a long_variant run changes, in words"""
-    words = (["boxes along the plate"] if layout(c)[3] == "plate" else []) + \
-        ([f"c0 {c['c0']:g} m/s"] if c.get("c0", 1480.0) != 1480.0 else [])
-    return ", ".join(words)
+    return ", ".join((["boxes along the plate"] if layout(c)[3] == "plate" else []) + scheme_changes(c))
 
 
 def plot_resolution(dit, path, plt):
