@@ -156,6 +156,12 @@ def layout(c):
     return tuple(b.get(k, d) for k, d in zip(("margin", "below", "nest", "frame"), DEFAULT_LAYOUT))
 
 
+def chord(c):
+    """the plate chord of a ditching run (m): the seed's 1 m; a longer plate lets a coarse run reach
+    the wetted lengths in dx_min of a finer one (runs before 2026-12-17 record none)"""
+    return c.get("chord", 1.0)
+
+
 def separation(c):
     """the tension (Pa) the plate holds before the water leaves it; < 0: any (runs before
     run.py had --separation record none and held any)"""
@@ -196,7 +202,8 @@ def default_scheme(c):
 def setup_name(c):
     """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
-    return ", ".join([layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
+    plate = [f"chord {chord(c):g} m"] if chord(c) != 1.0 else []
+    return ", ".join(plate + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
 
 
 def layout_name(c):
@@ -272,7 +279,8 @@ def main(argv):
     for wd in sorted({walldiv(c) for c in vert}):
         plot_vertical(ax, [c for c in vert if walldiv(c) == wd], f"vertical 4 deg, walldiv {wd}: |U_P/117 - 1|", 7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
-    pool = [c for c in dit if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and default_scheme(c)]
+    pool = [c for c in dit if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and default_scheme(c)
+            and chord(c) == 1.0]
     key = lambda c: (c["alpha"], c["probes"][-1], layout(c), separation(c), walldiv(c))
     for alpha, smax, lay, sep, wd in sorted({key(c) for c in pool}):
         s = one_per_level(c for c in pool if key(c) == (alpha, smax, lay, sep, wd))
@@ -425,8 +433,8 @@ def seed_setup_deep(c):
 
 def current_scheme(c):
     """a 2D ditching run of the scheme as it stands: dx0 = 100 mm, walldiv mirror, separation,
-    boxes deep under the plate, the default limiter, dissipation and shifting"""
-    return seed_setup_deep(c) and layout(c) == DEEP_LAYOUT and default_scheme(c)
+    boxes deep under the plate, the default limiter, dissipation and shifting, the seed's 1 m plate"""
+    return seed_setup_deep(c) and layout(c) == DEEP_LAYOUT and default_scheme(c) and chord(c) == 1.0
 
 
 def plot_current(vert, dit, path, plt):
@@ -493,7 +501,8 @@ def along_root(c):
 
 def long_variant(c):
     """a 2D ditching run out to 500 dx_min or more that differs from the scheme as it stands only by
-    its boxes (along the plate) or its sound speed (a softer water, the cheaper proxy): drawn dashed
+    its boxes (along the plate), its sound speed (a softer water, the cheaper proxy) or its chord (a
+    longer plate, to reach far in dx_min at a coarse level): drawn dashed
     beside the series in the resolution plot, where the far probes are"""
     return (seed_setup_deep(c) and changed_settings(c) in ([], ["c0"]) and not current_scheme(c)
             and c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 and "peaks" in c)
@@ -501,7 +510,8 @@ def long_variant(c):
 
 def variant_name(c):
     """what a long_variant run changes, in words"""
-    return ", ".join((["boxes along the plate"] if layout(c)[3] == "plate" else []) + scheme_changes(c))
+    return ", ".join(([f"chord {chord(c):g} m"] if chord(c) != 1.0 else []) +
+                     (["boxes along the plate"] if layout(c)[3] == "plate" else []) + scheme_changes(c))
 
 
 def plot_resolution(dit, path, plt):

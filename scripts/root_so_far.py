@@ -3,7 +3,7 @@
 going (or stopped before run.py's analysis), the peaks it has passed, their C_p and wetting times,
 the local speeds between them and U_P over the passed probes run.py's fit would take (0.15 m to P16).
 
-    python scripts/root_so_far.py RUNDIR [--alpha 4] [--hold 0.2] [--point]
+    python scripts/root_so_far.py RUNDIR [--alpha 4] [--hold 0.2] [--point] [--chord 1]
 
 RUNDIR is run.py's --out folder (probes.dat). The sensor averages are read, as run.py does
 (--point: the point values). A peak counts once the record has gone on --hold ms past it.
@@ -31,7 +31,7 @@ def probe_positions(path):
     raise SystemExit(f"{path}: no '# probes (s):' header line (not a ditching probe file)")
 
 
-def root_so_far(path, alpha, hold, point=False):
+def root_so_far(path, alpha, hold, point=False, chord=1.0):
     """Rows (s, peak time, C_p, wetting time, passed) and the fit over the passed probes."""
     s = probe_positions(path)
     t, P = probes.read_probes(path)
@@ -45,7 +45,7 @@ def root_so_far(path, alpha, hold, point=False):
     tw = probes.wet_times(t, cp, 0.05)
     reached = probes.passed(t, tp, hold)
     done = reached & (cpk > 0.1)
-    use = reached & probes.root_probes(s, cpk)           # the probes run.py's fit takes, passed
+    use = reached & probes.root_probes(s, cpk, s_max=0.8 * chord)   # the probes run.py's fit takes, passed
     fit = probes.propagation_speed(s[use], tp[use]) if use.sum() >= 3 else (np.nan, np.nan)
     return dict(t_end=float(t[-1]), s=s, tp=tp, cp=cpk, tw=tw, done=done, use=use, fit=fit)
 
@@ -56,11 +56,12 @@ def main(argv=None):
     ap.add_argument("--alpha", type=float, default=10.0, help="pitch (deg): sets the first-contact mask")
     ap.add_argument("--hold", type=float, default=0.2, help="ms the record must go on past a peak")
     ap.add_argument("--point", action="store_true", help="the point values, not the sensor averages")
+    ap.add_argument("--chord", type=float, default=1.0, help="the run's --chord (m): the fit stops at 0.8 chord")
     a = ap.parse_args(argv)
     path = Path(a.rundir) / "probes.dat"
     if not path.exists():
         raise SystemExit(f"{path}: no probe file")
-    r = root_so_far(path, a.alpha, a.hold * 1e-3, a.point)
+    r = root_so_far(path, a.alpha, a.hold * 1e-3, a.point, a.chord)
     print(f"{path}: record to t = {r['t_end'] * 1e3:.3f} ms")
     print("   s [m]   peak [ms]   C_p   wetted [ms]")
     for k in range(len(r["s"])):

@@ -48,6 +48,9 @@ def newest_restart(out):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--alpha", type=float, default=10.0)
+    ap.add_argument("--chord", type=float, default=1.0,
+                    help="plate chord (m); the seed's 1 m. A longer plate lets a coarse run reach the "
+                         "wetted lengths in dx_min of a finer one (the root is self-similar in s/t)")
     ap.add_argument("--levels", type=int, default=3)
     ap.add_argument("--dim", type=int, default=2, choices=(2, 3))
     ap.add_argument("--dx0", type=float, default=None, help="coarsest spacing (m); default 0.1 (2D), 0.4 (3D)")
@@ -121,7 +124,7 @@ def main(argv=None):
     resume = ""
     if a.resume and not a.analyse_only:
         resume = a.resume if a.resume != "auto" else newest_restart(out)
-    sc = PlateScene(L=1.0, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
+    sc = PlateScene(L=a.chord, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
                     edge_x=-a.width / 2 + 2.0, levels=a.levels, probes=pos * len(wrows),
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
@@ -155,7 +158,7 @@ def main(argv=None):
     # past the impact of the trailing edge itself, reached by the root before t_end, and not past
     # P16 (0.8 m; the root then nears the leading edge at 1 m, where the jet leaves the plate)
     q = 0.5 * RHO * (U ** 2 + V ** 2)
-    keep = probes.root_probes(s, pk / q, s_max=NAMED["P16"])
+    keep = probes.root_probes(s, pk / q, s_max=NAMED["P16"] * a.chord)
     fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
     up, sd = fit(keep, tp)
     if not np.isfinite(up):   # a run too short for the root to pass three probes: say so, keep the record
@@ -227,7 +230,7 @@ def main(argv=None):
           f"(U+U_P)^2/(U^2+V^2) = {cp_pred:.2f}; named probes C_p max {named}", flush=True)
     print(f"INFO  ditching       particles: active per level {nact}, passive {npas}; total {r['natoms']} "
           f"(paper: 67,000 at 6 levels, 110,000 at 8)", flush=True)
-    summary = dict(dim=a.dim, alpha=a.alpha, levels=a.levels, dx_min=dx, c0=a.c0, U_P=up, U_P_sd=sd, U_P_phase=phase,
+    summary = dict(dim=a.dim, alpha=a.alpha, chord=a.chord, levels=a.levels, dx_min=dx, c0=a.c0, U_P=up, U_P_sd=sd, U_P_phase=phase,
                    cp_last=cp_last,
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,

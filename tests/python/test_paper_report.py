@@ -183,6 +183,14 @@ def test_long_runs_with_plate_boxes_or_a_softer_water_are_the_dashed_variants():
     c.update(c0=400.0)
     assert paper_report.long_variant(c)
     assert paper_report.variant_name(c) == "boxes along the plate, c0 400 m/s"
+    c.update(chord=8.0, c0=1480.0, s_last=6.4)     # a longer plate: a variant, not a point of the series
+    assert paper_report.long_variant(c) and not paper_report.current_scheme(c)
+    assert paper_report.variant_name(c) == "chord 8 m, boxes along the plate"
+    assert paper_report.setup_name(c).startswith("chord 8 m, ")
+    c["box"]["frame"] = "axes"
+    assert not paper_report.current_scheme(c) and paper_report.long_variant(c)
+    c.update(chord=1.0, s_last=0.8)
+    c["box"]["frame"] = "plate"
     c.update(limiter="vanleer")                    # a scheme change: not a variant of the series
     assert not paper_report.long_variant(c)
     c.update(limiter="minmod", s_last=0.5)         # 320 dx_min: too short to add far probes

@@ -184,6 +184,9 @@ def test_root_so_far_reads_a_running_record(tmp_path, capsys):
     assert np.allclose(r["cp"][r["done"]], 3.0, rtol=1e-3)              # the sensor columns
     assert r["fit"][0] == pytest.approx(38.0, rel=2e-3) and r["use"].sum() == r["done"].sum() - 2
     assert root_so_far(tmp_path / "probes.dat", 4.0, 2e-4, point=True)["cp"][0] == pytest.approx(1.5, rel=1e-3)
+    # the fit stops at 0.8 chord, as run.py's: a 0.375 m plate keeps 0.15-0.3 m
+    short = root_so_far(tmp_path / "probes.dat", 4.0, 2e-4, chord=0.375)
+    assert s[short["use"]].tolist() == [0.15, 0.2, 0.25, 0.3]
     main([str(tmp_path), "--alpha", "4"])
     out = capsys.readouterr().out
     assert "not passed yet" in out and "U_P over 0.15-0.4 m: 38.0" in out
