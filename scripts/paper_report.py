@@ -489,7 +489,7 @@ def along_root(c):
     s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
     pk = np.array(c["peaks"], float) / Q_DITCH
     tw = np.array(c.get("wet_times", [np.nan] * len(s)), float)
-    m = root_probes(s, pk) & np.isfinite(t)
+    m = root_probes(s, pk, s_max=0.8 * chord(c)) & np.isfinite(t)    # to P16 on the seed's plate
     s, t, pk, tw = s[m], t[m], pk[m], tw[m]
     u = np.full(len(s), np.nan)
     u[1:-1] = (s[2:] - s[:-2]) / (t[2:] - t[:-2])
@@ -546,7 +546,7 @@ def plot_resolution(dit, path, plt):
             cp = (40.0 + ref) ** 2 / (40.0 ** 2 + 1.5 ** 2)
             ax[1, j].axhline(cp, color="k", ls=ls, lw=0.8, label=f"(U+U_P)^2/(U^2+V^2) at {name}'s U_P: {cp:.2f}")
         ax[0, j].set_title(f"2D ditching {alpha:g} deg", fontsize=10)
-        ax[0, j].set_ylabel("local peak speed [m/s] (secant over 0.1 m)")
+        ax[0, j].set_ylabel("local peak speed [m/s] (secant over the two neighbouring probes)")
         ax[1, j].set_ylabel("C_p of the peak (3.8 mm sensor)")
         ax[2, j].set_ylabel(f"lead of the wetted front [dx_min at {REF_DITCH[alpha]} m/s]")
         ax[2, j].set_xlabel("s / dx_min (wetted length in finest spacings)")

@@ -187,6 +187,11 @@ def test_long_runs_with_plate_boxes_or_a_softer_water_are_the_dashed_variants():
     assert paper_report.long_variant(c) and not paper_report.current_scheme(c)
     assert paper_report.variant_name(c) == "chord 8 m, boxes along the plate"
     assert paper_report.setup_name(c).startswith("chord 8 m, ")
+    # its root is drawn to 0.8 chord (P16 on the seed's 1 m plate), not cut at 0.8 m
+    far = dict(c, probes=[0.2, 0.4, 0.8, 1.6, 3.2, 6.4, 7.2], peak_times=[1e-3 + x / 40.0 for x in
+               [0.2, 0.4, 0.8, 1.6, 3.2, 6.4, 7.2]], peaks=[1e6] * 7)
+    x, u = paper_report.along_root(far)[:2]
+    assert np.allclose(x * far["dx_min"], [0.2, 0.4, 0.8, 1.6, 3.2, 6.4]) and np.allclose(u[1:-1], 40.0)
     c["box"]["frame"] = "axes"
     assert not paper_report.current_scheme(c) and paper_report.long_variant(c)
     c.update(chord=1.0, s_last=0.8)
