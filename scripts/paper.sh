@@ -97,6 +97,10 @@ run dit4_4_c600 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --smax 0
 run dit4_7_plate_c400 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --smax 0.8 --tend 0.0147 --boxes plate --c0 400
 # and 6 levels to 0.5 m, against dit4_6_plate_p16 (29 min on 2 ranks, half of it beside the tests)
 run dit4_6_plate_c400 examples/ditching/run.py --alpha 4 --levels 6 --below 5 --boxes plate --smax 0.5 --tend 0.014 --c0 400
+# 4 deg, 4 levels on a plate 8 m long: the root to 384 dx_min in the seed's 6 m deep tank (35 min on
+# 2 ranks) and to 576 dx_min in a 12 m one (69 min; 2026-12-17)
+run dit4_4_chord8 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --tend 0.0589
+run dit4_4_chord8_d12 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.09
 # the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
 # each, two sharing the cores)
 run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer

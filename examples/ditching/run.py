@@ -223,7 +223,7 @@ def main(argv=None):
               f"{', '.join(f'{x:g}' for x in r3['s']) or 'no probe'} m): peak U_P = {r3['U_P'][0]:.2f} +- "
               f"{r3['U_P'][1]:.2f} m/s", flush=True)
     print(f"INFO  ditching       wetted front: U_P = {up_wet:.2f} +- {sd_wet:.2f} m/s (same probes); local speeds "
-          "over 0.1 m [m/s], peak / wetted front: " +
+          "over three probes [m/s], peak / wetted front: " +
           ", ".join(f"{a:.2f}-{b:.2f} m {u:.1f}" + next((f" / {v:.1f}" for c, d, v in local["wet"] if c == a), "")
                     for a, b, u in local["peak"]), flush=True)
     print(f"INFO  ditching       C_p peak at the last probe reached (s = {pos[last]} m) = {cp_last:.2f}; "
