@@ -241,7 +241,11 @@ def main(argv):
     order = lambda c: (c.get("dim", 2), c["alpha"], c["levels"])
     ditall = [c for n, c in cases.items() if n.startswith("dit")]
     dit = sorted((c for c in ditall if seed_tank(c)), key=order)
-    other = sorted((c for c in ditall if not seed_tank(c)), key=lambda c: (tank(c), c["alpha"], c["dx_min"], c["levels"]))
+    # the tank table is the seed's 1 m plate in other tanks; a longer plate in another tank is only
+    # a variant of the resolution plot
+    other = sorted((c for c in ditall if not seed_tank(c) and chord(c) == 1.0),
+                   key=lambda c: (tank(c), c["alpha"], c["dx_min"], c["levels"]))
+    longplate = [c for c in ditall if not seed_tank(c) and chord(c) != 1.0 and c["levels"] > 0]
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
@@ -304,7 +308,7 @@ def main(argv):
     fig.savefig(outd / "error_vs_runtime.png", dpi=110)
     print(f"plot: {outd / 'error_vs_runtime.png'}")
     plot_current(vert, dit, outd / "error_vs_runtime_current.png", plt)
-    plot_resolution(dit, outd / "resolution.png", plt)
+    plot_resolution(dit, outd / "resolution.png", plt, variants=longplate)
     if other:
         plot_tanks(other + refs, outd / "tanks.png", plt)
     return 0
@@ -500,21 +504,23 @@ def along_root(c):
 
 
 def long_variant(c):
-    """a 2D ditching run out to 500 dx_min or more that differs from the scheme as it stands only by
-    its boxes (along the plate), its sound speed (a softer water, the cheaper proxy) or its chord (a
-    longer plate, to reach far in dx_min at a coarse level): drawn dashed
+    """a 2D ditching run that differs from the scheme as it stands only by its boxes (along the
+    plate) or its sound speed (a softer water, the cheaper proxy), out to 500 dx_min or more, or
+    by its chord and tank (a longer plate, to reach far in dx_min at a coarse level): drawn dashed
     beside the series in the resolution plot, where the far probes are"""
+    far = c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 or chord(c) != 1.0
     return (seed_setup_deep(c) and changed_settings(c) in ([], ["c0"]) and not current_scheme(c)
-            and c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 and "peaks" in c)
+            and far and "peaks" in c)
 
 
 def variant_name(c):
     """what a long_variant run changes, in words"""
     return ", ".join(([f"chord {chord(c):g} m"] if chord(c) != 1.0 else []) +
+                     ([f"tank {tank(c)[0]:g} x {tank(c)[1]:g} m"] if tank(c) != TANK else []) +
                      (["boxes along the plate"] if layout(c)[3] == "plate" else []) + scheme_changes(c))
 
 
-def plot_resolution(dit, path, plt):
+def plot_resolution(dit, path, plt, variants=()):
     """local peak speed and peak C_p along the plate against s/dx_min, every 2D run of the scheme
     as it stands: the flow from the trailing edge's first contact is self-similar (no length scale
     while gravity and the plate's far edge do not matter), so what changes at a fixed s/dx_min
@@ -534,9 +540,11 @@ def plot_resolution(dit, path, plt):
                 ax[row, j].plot(x[~ahead], y[~ahead], "o", color=col, label=lab if row == 0 else None)
                 ax[row, j].plot(x[ahead], y[ahead], "o", color=col, mfc="none",
                                 label="  wetted front ahead of the peak" if row == 0 and ahead.any() else None)
-        for c in sorted((c for c in dit if long_variant(c) and c["alpha"] == alpha), key=lambda c: c["levels"]):
+        longer = iter(("C9", "C8", "C1", "C0"))      # a longer plate: colours of its own
+        for c in sorted((c for c in list(dit) + list(variants) if long_variant(c) and c["alpha"] == alpha),
+                        key=lambda c: (c["levels"], chord(c), tank(c))):
             x, u, pk, ahead, lead = along_root(c)
-            col = f"C{c['levels'] % 10}"
+            col = f"C{c['levels'] % 10}" if chord(c) == 1.0 else next(longer, "k")
             lab = f"{c['levels']} levels ({c['dx_min'] * 1e3:.4g} mm), {variant_name(c)}"
             for row, y in ((0, u), (1, pk), (2, lead)):
                 ax[row, j].plot(x, y, "--", color=col, lw=0.8)
@@ -546,7 +554,7 @@ def plot_resolution(dit, path, plt):
             cp = (40.0 + ref) ** 2 / (40.0 ** 2 + 1.5 ** 2)
             ax[1, j].axhline(cp, color="k", ls=ls, lw=0.8, label=f"(U+U_P)^2/(U^2+V^2) at {name}'s U_P: {cp:.2f}")
         ax[0, j].set_title(f"2D ditching {alpha:g} deg", fontsize=10)
-        ax[0, j].set_ylabel("local peak speed [m/s] (secant over the two neighbouring probes)")
+        ax[0, j].set_ylabel("local peak speed [m/s] (secant, neighbour probes)")
         ax[1, j].set_ylabel("C_p of the peak (3.8 mm sensor)")
         ax[2, j].set_ylabel(f"lead of the wetted front [dx_min at {REF_DITCH[alpha]} m/s]")
         ax[2, j].set_xlabel("s / dx_min (wetted length in finest spacings)")

@@ -255,7 +255,8 @@ def main(argv=None):
     ax[0].set_title(f"{a.alpha:g} deg, {a.levels} levels, dx_min = {dx*1e3:.4g} mm, "
                     f"{'sensor %.1f mm' % (a.sensor*1e3) if a.sensor else 'point'}", fontsize=9)
     ax[0].legend(fontsize=7)
-    ax[1].plot(tp * 1e3, s, "o", label="peak arrival")
+    reached = pk > 0                                       # (a probe the root has not reached has no peak)
+    ax[1].plot(tp[reached] * 1e3, s[reached], "o", label="peak arrival")
     ax[1].plot(tw * 1e3, s, "x", label=f"wetted (|C_p| > 0.05): {up_wet:.1f} m/s")
     if np.isfinite(up):
         b = np.polyfit(tp[used], s[used], 1)

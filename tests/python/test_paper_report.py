@@ -192,6 +192,10 @@ def test_long_runs_with_plate_boxes_or_a_softer_water_are_the_dashed_variants():
                [0.2, 0.4, 0.8, 1.6, 3.2, 6.4, 7.2]], peaks=[1e6] * 7)
     x, u = paper_report.along_root(far)[:2]
     assert np.allclose(x * far["dx_min"], [0.2, 0.4, 0.8, 1.6, 3.2, 6.4]) and np.allclose(u[1:-1], 40.0)
+    c["tank"] = dict(width=20.0, depth=12.0)                 # and in a deeper tank
+    assert paper_report.variant_name(c) == "chord 8 m, tank 20 x 12 m, boxes along the plate"
+    c["s_last"] = 0.3                              # drawn however far it got (a long plate)
+    assert paper_report.long_variant(c)
     c["box"]["frame"] = "axes"
     assert not paper_report.current_scheme(c) and paper_report.long_variant(c)
     c.update(chord=1.0, s_last=0.8)
