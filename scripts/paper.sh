@@ -101,6 +101,9 @@ run dit4_6_plate_c400 examples/ditching/run.py --alpha 4 --levels 6 --below 5 --
 # 2 ranks) and to 576 dx_min in a 12 m one (69 min; 2026-12-17)
 run dit4_4_chord8 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --tend 0.0589
 run dit4_4_chord8_d12 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.09
+# the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at
+# step 6200, 26 min on 2 ranks: this --tend ends there)
+run dit4_6_dx04_chord8_d12 examples/ditching/run.py --alpha 4 --levels 6 --dx0 0.4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.0386
 # the scheme at 4 deg, 5 levels, probes to 0.3 m: van Leer limiter, 27x the shifting (15, 14 min, 1 rank
 # each, two sharing the cores)
 run dit4_5_vanleer examples/ditching/run.py --alpha 4 --levels 5 --smax 0.3 --below 5 --limiter vanleer
