@@ -162,6 +162,16 @@ def chord(c):
     return c.get("chord", 1.0)
 
 
+def seed_plate(c):
+    """a run on the seed's 1 m plate"""
+    return chord(c) == 1.0
+
+
+def plate_words(c):
+    """a plate other than the seed's, in words (a list: empty for the seed's)"""
+    return [] if seed_plate(c) else [f"chord {chord(c):g} m"]
+
+
 def separation(c):
     """the tension (Pa) the plate holds before the water leaves it; < 0: any (runs before
     run.py had --separation record none and held any)"""
@@ -202,8 +212,7 @@ def default_scheme(c):
 def setup_name(c):
     """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
-    plate = [f"chord {chord(c):g} m"] if chord(c) != 1.0 else []
-    return ", ".join(plate + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
+    return ", ".join(plate_words(c) + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
 
 
 def layout_name(c):
@@ -243,9 +252,9 @@ def main(argv):
     dit = sorted((c for c in ditall if seed_tank(c)), key=order)
     # the tank table is the seed's 1 m plate in other tanks; a longer plate in another tank is only
     # a variant of the resolution plot
-    other = sorted((c for c in ditall if not seed_tank(c) and chord(c) == 1.0),
+    other = sorted((c for c in ditall if not seed_tank(c) and seed_plate(c)),
                    key=lambda c: (tank(c), c["alpha"], c["dx_min"], c["levels"]))
-    longplate = [c for c in ditall if not seed_tank(c) and chord(c) != 1.0 and c["levels"] > 0]
+    longplate = [c for c in ditall if not seed_tank(c) and not seed_plate(c) and c["levels"] > 0]
     if dit:
         lines += ["## Ditching, U = 40 m/s, V = 1.5 m/s, c0 = 1480 m/s, tank 20 m x 6 m", "",
                   "| dim | pitch | dx0 (mm) | levels | dx_min (mm) | last probe reached (m) | particles | uniform equiv. | gain | "
@@ -284,7 +293,7 @@ def main(argv):
         plot_vertical(ax, [c for c in vert if walldiv(c) == wd], f"vertical 4 deg, walldiv {wd}: |U_P/117 - 1|", 7)
     # a convergence series: 2D, dx0 = 100 mm, the same probe row and box layout
     pool = [c for c in dit if c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and default_scheme(c)
-            and chord(c) == 1.0]
+            and seed_plate(c)]
     key = lambda c: (c["alpha"], c["probes"][-1], layout(c), separation(c), walldiv(c))
     for alpha, smax, lay, sep, wd in sorted({key(c) for c in pool}):
         s = one_per_level(c for c in pool if key(c) == (alpha, smax, lay, sep, wd))
@@ -438,7 +447,7 @@ def seed_setup_deep(c):
 def current_scheme(c):
     """a 2D ditching run of the scheme as it stands: dx0 = 100 mm, walldiv mirror, separation,
     boxes deep under the plate, the default limiter, dissipation and shifting, the seed's 1 m plate"""
-    return seed_setup_deep(c) and layout(c) == DEEP_LAYOUT and default_scheme(c) and chord(c) == 1.0
+    return seed_setup_deep(c) and layout(c) == DEEP_LAYOUT and default_scheme(c) and seed_plate(c)
 
 
 def plot_current(vert, dit, path, plt):
@@ -493,7 +502,7 @@ def along_root(c):
     s, t = np.array(c["probes"], float), np.array(c["peak_times"], float)
     pk = np.array(c["peaks"], float) / Q_DITCH
     tw = np.array(c.get("wet_times", [np.nan] * len(s)), float)
-    m = root_probes(s, pk, s_max=0.8 * chord(c)) & np.isfinite(t)    # to P16 on the seed's plate
+    m = root_probes(s, pk, chord=chord(c)) & np.isfinite(t)
     s, t, pk, tw = s[m], t[m], pk[m], tw[m]
     u = np.full(len(s), np.nan)
     u[1:-1] = (s[2:] - s[:-2]) / (t[2:] - t[:-2])
@@ -508,15 +517,14 @@ def long_variant(c):
     plate) or its sound speed (a softer water, the cheaper proxy), out to 500 dx_min or more, or
     by its chord and tank (a longer plate, to reach far in dx_min at a coarse level): drawn dashed
     beside the series in the resolution plot, where the far probes are"""
-    far = c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 or chord(c) != 1.0
+    far = c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 or not seed_plate(c)
     return (seed_setup_deep(c) and changed_settings(c) in ([], ["c0"]) and not current_scheme(c)
             and far and "peaks" in c)
 
 
 def variant_name(c):
     """what a long_variant run changes, in words"""
-    return ", ".join(([f"chord {chord(c):g} m"] if chord(c) != 1.0 else []) +
-                     ([f"tank {tank(c)[0]:g} x {tank(c)[1]:g} m"] if tank(c) != TANK else []) +
+    return ", ".join(plate_words(c) + ([f"tank {tank(c)[0]:g} x {tank(c)[1]:g} m"] if tank(c) != TANK else []) +
                      (["boxes along the plate"] if layout(c)[3] == "plate" else []) + scheme_changes(c))
 
 
@@ -544,7 +552,7 @@ def plot_resolution(dit, path, plt, variants=()):
         for c in sorted((c for c in list(dit) + list(variants) if long_variant(c) and c["alpha"] == alpha),
                         key=lambda c: (c["levels"], chord(c), tank(c))):
             x, u, pk, ahead, lead = along_root(c)
-            col = f"C{c['levels'] % 10}" if chord(c) == 1.0 else next(longer, "k")
+            col = f"C{c['levels'] % 10}" if seed_plate(c) else next(longer, "k")
             lab = f"{c['levels']} levels ({c['dx_min'] * 1e3:.4g} mm), {variant_name(c)}"
             for row, y in ((0, u), (1, pk), (2, lead)):
                 ax[row, j].plot(x, y, "--", color=col, lw=0.8)

@@ -45,7 +45,7 @@ def root_so_far(path, alpha, hold, point=False, chord=1.0):
     tw = probes.wet_times(t, cp, 0.05)
     reached = probes.passed(t, tp, hold)
     done = reached & (cpk > 0.1)
-    use = reached & probes.root_probes(s, cpk, s_max=0.8 * chord)   # the probes run.py's fit takes, passed
+    use = reached & probes.root_probes(s, cpk, chord=chord)   # the probes run.py's fit takes, passed
     fit = probes.propagation_speed(s[use], tp[use]) if use.sum() >= 3 else (np.nan, np.nan)
     return dict(t_end=float(t[-1]), s=s, tp=tp, cp=cpk, tw=tw, done=done, use=use, fit=fit)
 

@@ -156,9 +156,9 @@ def main(argv=None):
     tp, pk = probes.peak_times(t, P)
     s = np.array(pos)
     # past the impact of the trailing edge itself, reached by the root before t_end, and not past
-    # P16 (0.8 m; the root then nears the leading edge at 1 m, where the jet leaves the plate)
+    # 0.8 chord (P16 on the 1 m plate; the root then nears the leading edge, where the jet leaves it)
     q = 0.5 * RHO * (U ** 2 + V ** 2)
-    keep = probes.root_probes(s, pk / q, s_max=NAMED["P16"] * a.chord)
+    keep = probes.root_probes(s, pk / q, chord=a.chord)
     fit = lambda m, tt: probes.propagation_speed(s[m], tt[m]) if m.sum() >= 3 else (np.nan, np.nan)
     up, sd = fit(keep, tp)
     if not np.isfinite(up):   # a run too short for the root to pass three probes: say so, keep the record

@@ -67,12 +67,12 @@ def local_speeds(positions, times, window):
     return out
 
 
-def root_probes(positions, cp_peak, s_min=0.15, s_max=0.8, cp_min=0.1):
+def root_probes(positions, cp_peak, s_min=0.15, chord=1.0, cp_min=0.1):
     """The probes a ditching root's fits take: past the first contact's transient (s >= s_min),
-    not past P16 (s_max; then the root nears the leading edge) and reached by the root (a peak
-    C_p above cp_min)."""
+    not past 0.8 chord (P16 on the seed's 1 m plate; then the root nears the leading edge) and
+    reached by the root (a peak C_p above cp_min)."""
     s, cp = np.asarray(positions, float), np.asarray(cp_peak, float)
-    return (s >= s_min - 1e-9) & (s <= s_max + 1e-9) & (cp > cp_min)
+    return (s >= s_min - 1e-9) & (s <= 0.8 * chord + 1e-9) & (cp > cp_min)
 
 
 def root_regimes(positions, peak_t, wet_t, keep, lag):
