@@ -17,6 +17,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from riemannsph.face import face_profile  # noqa: E402
 from riemannsph.runner import open_lammps  # noqa: E402
+from riemannsph.scenes import newest_restart  # noqa: E402
 
 
 def read_state(restart):
@@ -28,13 +29,6 @@ def read_state(restart):
                  step=int(lmp.extract_global("ntimestep")), time=float(lmp.extract_global("atime")))
     lmp.close()
     return state
-
-
-def newest_restart(run):
-    files = [f for f in (run / "restart.a", run / "restart.b") if f.exists()]
-    if not files:
-        raise FileNotFoundError(f"{run}: no restart.a or restart.b (run with --restart-every)")
-    return max(files, key=lambda f: f.stat().st_mtime)
 
 
 def main():

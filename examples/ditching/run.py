@@ -31,18 +31,10 @@ sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import plots, probes, theory  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
 from riemannsph.runner import mpi_world  # noqa: E402
-from riemannsph.scenes import PlateScene  # noqa: E402
+from riemannsph.scenes import PlateScene, newest_restart  # noqa: E402
 
 U, V, RHO = theory.DITCHING_U, theory.DITCHING_V, 1000.0
 NAMED = {"P4": 0.2, "P8": 0.4, "P16": 0.8}
-
-
-def newest_restart(out):
-    """the newer of the two alternating restart files of a run in out"""
-    files = [p for p in (out / "restart.a", out / "restart.b") if p.is_file()]
-    if not files:
-        raise SystemExit(f"--resume: no restart file in {out} (the first run needs --restart-every N)")
-    return str(max(files, key=lambda p: p.stat().st_mtime))
 
 
 def main(argv=None):
@@ -123,7 +115,10 @@ def main(argv=None):
     root = comm is None or comm.rank == 0
     resume = ""
     if a.resume and not a.analyse_only:
-        resume = a.resume if a.resume != "auto" else newest_restart(out)
+        try:
+            resume = a.resume if a.resume != "auto" else newest_restart(out)
+        except FileNotFoundError as e:
+            raise SystemExit(f"--resume: {e}")
     sc = PlateScene(L=a.chord, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
                     edge_x=-a.width / 2 + 2.0, levels=a.levels, probes=pos * len(wrows),
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,

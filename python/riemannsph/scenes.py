@@ -6,6 +6,7 @@ plate scene from its physical parameters, with only the fixes the scene needs.
     result = sc.run()          # serial, or under mpirun with comm=MPI.COMM_WORLD
 """
 import math
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -34,6 +35,39 @@ def wall_at_step(out, step):
         if len(f) == 2 and not line.startswith("#") and int(float(f[0])) == step:
             found = float(f[1])     # the last record of that step: the run the restart came from
     return found
+
+
+def restart_step(path):
+    """The timestep a LAMMPS restart file was written at, read from its header (the magic
+    string, the endian and revision ints, then flag/value pairs: VERSION and UNITS are
+    strings, NTIMESTEP a bigint, the others before it ints; lmprestart.h)."""
+    VERSION, UNITS, NTIMESTEP = 0, 4, 5
+    with open(path, "rb") as f:
+        magic = f.read(16)
+        if magic != b"LammpS RestartT\0":
+            raise ValueError(f"{path} is not a LAMMPS restart file")
+        endian, _revision = struct.unpack("<ii", f.read(8))
+        if endian != 1:
+            raise ValueError(f"{path}: restart file of the other byte order")
+        for _ in range(16):
+            (flag,) = struct.unpack("<i", f.read(4))
+            if flag == NTIMESTEP:
+                return struct.unpack("<q", f.read(8))[0]
+            if flag in (VERSION, UNITS):
+                (n,) = struct.unpack("<i", f.read(4))
+                f.seek(n, 1)
+            else:
+                f.read(4)
+    raise ValueError(f"{path}: no timestep in the restart header")
+
+
+def newest_restart(out):
+    """The later of a run's two alternating restart files (restart.a, restart.b) by the step
+    written in them: copying a run directory changes the files' times, not their steps."""
+    files = [p for p in (Path(out) / "restart.a", Path(out) / "restart.b") if p.is_file()]
+    if not files:
+        raise FileNotFoundError(f"{out}: no restart.a or restart.b (run with --restart-every N)")
+    return max(files, key=restart_step)
 
 
 def fold_probe_segment(out, t_cut=None):

@@ -6,12 +6,13 @@ its pair sums run in another order: round-off differences, which the contact of 
 the plate amplifies (the adaptive step follows the largest acceleration, and a dry probe
 point jumps when a particle enters its kernel). The record up to the restart is compared
 exactly, the rest through what the analysis uses: peaks and impulses per probe."""
+import os
 import shutil
 
 import numpy as np
 import pytest
 
-from riemannsph.scenes import PlateScene, fold_probe_segment, wall_at_step
+from riemannsph.scenes import PlateScene, fold_probe_segment, newest_restart, restart_step, wall_at_step
 
 
 def scene(out, **kw):
@@ -25,6 +26,10 @@ def test_resumed_run_equals_the_uninterrupted_one(tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"
     ra = scene(a).run()
     assert ra["steps"] > 200                     # restarts at steps 100 (restart.a) and 200 (.b)
+    # the later file is the later step, whatever the files' times say (a copied run directory)
+    assert (restart_step(a / "restart.a"), restart_step(a / "restart.b")) == (100, 200)
+    os.utime(a / "restart.a")
+    assert newest_restart(a) == a / "restart.b"
     shutil.copytree(a, b)
     (b / "restart.b").unlink()                   # as if the run had died between steps 100 and 200
     rb = scene(b, resume=str(b / "restart.a")).run()
@@ -47,6 +52,11 @@ def test_resumed_run_equals_the_uninterrupted_one(tmp_path):
 def test_resume_refuses_bad_input(tmp_path):
     with pytest.raises(FileNotFoundError, match="not found"):
         scene(tmp_path, resume=str(tmp_path / "nothing")).run()
+    with pytest.raises(FileNotFoundError, match="no restart.a"):
+        newest_restart(tmp_path)
+    (tmp_path / "restart.a").write_bytes(b"not a restart file")
+    with pytest.raises(ValueError, match="not a LAMMPS restart file"):
+        newest_restart(tmp_path)
     with pytest.raises(ValueError, match="snapshots"):
         scene(tmp_path, resume=str(tmp_path / "nothing"), snapshots=3).run()
 
