@@ -181,6 +181,10 @@ def main(argv=None):
     elif ahead.any() and np.isfinite(regimes["sharp"]["U_P"][0]):
         phase, used = "sharp root", first
     up, sd = fit(used, tp)
+    # the same fit on the point values at the sensors' centres: a sensor several finest spacings
+    # wide shifts the peaks of a root narrower than itself, and by more where the root is sharper
+    tp_pt, pk_pt = probes.peak_times(t, probes.after_first_contact(t, Pall[:, :n], s, u_ref))
+    point = dict(U_P=fit(used, tp_pt), peak_times=tp_pt.tolist(), peaks=pk_pt.tolist())
     last = int(np.nonzero(keep)[0][-1]) if keep.any() else n - 1    # the last probe the root reached
     cp_last = float(pk[last] / q) if keep.any() else np.nan
     cp_pred = theory.cp_peak_ditching(U, V, up)
@@ -221,6 +225,10 @@ def main(argv=None):
           "over three probes [m/s], peak / wetted front: " +
           ", ".join(f"{a:.2f}-{b:.2f} m {u:.1f}" + next((f" / {v:.1f}" for c, d, v in local["wet"] if c == a), "")
                     for a, b, u in local["peak"]), flush=True)
+    if a.sensor > 0:
+        print(f"INFO  ditching       point values at the sensor centres: U_P = {point['U_P'][0]:.2f} +- "
+              f"{point['U_P'][1]:.2f} m/s (same probes; sensor {a.sensor * 1e3:g} mm = {a.sensor / dx:.2f} dx_min)",
+              flush=True)
     print(f"INFO  ditching       C_p peak at the last probe reached (s = {pos[last]} m) = {cp_last:.2f}; "
           f"(U+U_P)^2/(U^2+V^2) = {cp_pred:.2f}; named probes C_p max {named}", flush=True)
     print(f"INFO  ditching       particles: active per level {nact}, passive {npas}; total {r['natoms']} "
@@ -233,7 +241,7 @@ def main(argv=None):
                    box=dict(margin=a.margin, below=a.below, nest=a.nest, frame=a.boxes), tank=dict(width=a.width, depth=a.depth),
                    separation=a.separation,
                    walldiv=a.walldiv, wallstate=a.wallstate, cfl=a.cfl, skin=sc.skin, limiter=a.limiter or "minmod", dissipation=a.dissipation or "acoustic", shift_uref=sc.shift_speed,
-                   peaks=pk.tolist(), **{k: v for k, v in r.items() if k != "apr"})
+                   peaks=pk.tolist(), sensor=a.sensor, point=point, **{k: v for k, v in r.items() if k != "apr"})
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
 
     import matplotlib

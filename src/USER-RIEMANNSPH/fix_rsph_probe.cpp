@@ -167,7 +167,7 @@ void FixRsphProbe::init()
     if (!fint->is_wall(t) && pair->dx[t][t] > 0.0) dxmin = MIN(dxmin, pair->dx[t][t]);
   if (diameter > 0.0 && diameter < dxmin && comm->me == 0)
     error->warning(FLERR, "fix rsph/probe: sensor diameter {} is smaller than the particle spacing "
-                   "{}: the sensor average equals the point value", diameter, dxmin);
+                   "{}: the sensor average is close to the point value", diameter, dxmin);
   nsub = diameter > 0.0 ? MAX(5, (int) ceil(diameter / (0.25 * dxmin))) : 1;
   if (comm->me == 0 && !fp) {
     fp = fopen(filename.c_str(), "w");

@@ -40,6 +40,11 @@ def test_ditching_run_too_short_for_the_root_says_so(tmp_path, capsys):
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert math.isnan(summary["U_P"]) and summary["s_last"] == 0.2    # the one probe reached
     assert summary["cp_last"] == pytest.approx(summary["peaks"][1] / (0.5 * 1000 * (40 ** 2 + 1.5 ** 2)))
+    # the point values beside the sensor averages: a 3.8 mm sensor within one 50 mm spacing reads close
+    # to its centre's point value (to 1e-4 here), and peaks at the same step
+    assert summary["sensor"] == 0.0038 and summary["point"]["peak_times"] == summary["peak_times"]
+    assert summary["point"]["peaks"] == pytest.approx(summary["peaks"], rel=1e-3)
+    assert summary["point"]["peaks"] != summary["peaks"] and math.isnan(summary["point"]["U_P"][0])
     assert (tmp_path / "probes.dat").exists() and (tmp_path / "ditching.png").exists()
     # progress in the log: the percentage of t_end (thermo every 100 steps; fix halt ends the run
     # between two rows)
