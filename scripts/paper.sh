@@ -101,6 +101,13 @@ run dit4_6_plate_c400 examples/ditching/run.py --alpha 4 --levels 6 --below 5 --
 # 2 ranks) and to 576 dx_min in a 12 m one (69 min; 2026-12-17)
 run dit4_4_chord8 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --tend 0.0589
 run dit4_4_chord8_d12 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.09
+# the plate length at 4 levels in the 12 m tank: a 2 m plate to 256 dx_min (32 min, 1 rank beside
+# another), and a 4 m plate to 512 dx_min with sensors 4 and 16 times the seed's 3.8 mm (2.4 and 9.7
+# dx_min, what 3.8 mm is at 6 and 8 levels; the point values come with them; about 70 min each,
+# 1 rank, the two beside each other; 2026-12-17)
+run dit4_4_chord2_d12 examples/ditching/run.py --alpha 4 --levels 4 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.1 --depth 12 --tend 0.043
+run dit4_4_chord4_d12_s0152 examples/ditching/run.py --alpha 4 --levels 4 --chord 4 --below 5 --boxes plate --smax 3.2 --ds 0.1 --depth 12 --tend 0.083 --sensor 0.0152
+run dit4_4_chord4_d12_s0608 examples/ditching/run.py --alpha 4 --levels 4 --chord 4 --below 5 --boxes plate --smax 3.2 --ds 0.1 --depth 12 --tend 0.083 --sensor 0.0608
 # the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at
 # step 6200, 26 min on 2 ranks: this --tend ends there)
 run dit4_6_dx04_chord8_d12 examples/ditching/run.py --alpha 4 --levels 6 --dx0 0.4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.0386

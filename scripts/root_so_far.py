@@ -5,8 +5,8 @@ the local speeds between them and U_P over the passed probes run.py's fit would 
 
     python scripts/root_so_far.py RUNDIR [--alpha 4] [--hold 0.2] [--point] [--chord 1]
 
-RUNDIR is run.py's --out folder (probes.dat). The sensor averages are read, as run.py does
-(--point: the point values). A peak counts once the record has gone on --hold ms past it.
+RUNDIR is run.py's --out folder (probes.dat, and probes.segment.dat while a resumed run goes on).
+The sensor averages are read, as run.py does (--point: the point values). A peak counts once the record has gone on --hold ms past it.
 """
 import argparse
 import sys
@@ -16,6 +16,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from riemannsph import probes, theory  # noqa: E402
+from riemannsph.scenes import read_probe_record  # noqa: E402
 
 U, V, RHO = theory.DITCHING_U, theory.DITCHING_V, 1000.0
 
@@ -34,7 +35,8 @@ def probe_positions(path):
 def root_so_far(path, alpha, hold, point=False, chord=1.0):
     """Rows (s, peak time, C_p, wetting time, passed) and the fit over the passed probes."""
     s = probe_positions(path)
-    t, P = probes.read_probes(path)
+    # probes.dat of a run dir: with the rows of a resumed run still going (probes.segment.dat)
+    t, P = read_probe_record(Path(path).parent) if Path(path).name == "probes.dat" else probes.read_probes(path)
     n = len(s)
     if P.shape[1] not in (n, 2 * n):
         raise SystemExit(f"{path}: {P.shape[1]} columns for {n} probes (a 3D file? this reads one row)")

@@ -70,6 +70,28 @@ def newest_restart(out):
     return max(files, key=restart_step)
 
 
+def _record_rows(out):
+    """(header, rows) of a run's probe record: probes.dat, with the rows of a resumed segment
+    (probes.segment.dat, while that run goes on) replacing its rows from the segment's first time"""
+    head, rows = _probe_rows(Path(out) / "probes.dat")
+    head2, rows2 = _probe_rows(Path(out) / "probes.segment.dat")
+    if rows2:
+        t_first = float(rows2[0].split()[0])
+        rows = [x for x in rows if float(x.split()[0]) < t_first] + rows2
+        head = head or head2
+    return head, rows
+
+
+def read_probe_record(out):
+    """(t, P[n_t, n_columns]) of a run's whole probe record, also while a resumed run is still
+    writing its segment (the files are left as they are)"""
+    head, rows = _record_rows(out)
+    if not rows:
+        raise FileNotFoundError(f"{out}: no probe rows in probes.dat or probes.segment.dat")
+    data = np.loadtxt(rows, ndmin=2)
+    return data[:, 0], data[:, 1:]
+
+
 def fold_probe_segment(out, t_cut=None):
     """Keep one probe record across resumed runs: the rows of a resumed segment
     (probes.segment.dat) replace those of probes.dat from the segment's first time on;
@@ -77,12 +99,7 @@ def fold_probe_segment(out, t_cut=None):
     as the run is about to compute them again."""
     out = Path(out)
     main, seg = out / "probes.dat", out / "probes.segment.dat"
-    head, rows = _probe_rows(main)
-    head2, rows2 = _probe_rows(seg)
-    if rows2:
-        t_first = float(rows2[0].split()[0])
-        rows = [x for x in rows if float(x.split()[0]) < t_first] + rows2
-        head = head or head2
+    head, rows = _record_rows(out)
     if t_cut is not None:
         rows = [x for x in rows if float(x.split()[0]) <= t_cut * (1 + 1e-9)]
     if head or rows:

@@ -12,7 +12,8 @@ import shutil
 import numpy as np
 import pytest
 
-from riemannsph.scenes import PlateScene, fold_probe_segment, newest_restart, restart_step, wall_at_step
+from riemannsph.scenes import (PlateScene, fold_probe_segment, newest_restart, read_probe_record, restart_step,
+                               wall_at_step)
 
 
 def scene(out, **kw):
@@ -66,6 +67,9 @@ def test_fold_probe_segment(tmp_path):
     fold_probe_segment(tmp_path, t_cut=2.0)      # resuming from t = 2: rows after it will come again
     assert (tmp_path / "probes.dat").read_text() == "# time p1\n1 10\n2 20\n"
     (tmp_path / "probes.segment.dat").write_text("# time p1\n2 21\n3 31\n")
+    t, P = read_probe_record(tmp_path)           # while the resumed run goes on: read, files untouched
+    assert t.tolist() == [1, 2, 3] and P[:, 0].tolist() == [10, 21, 31]
+    assert (tmp_path / "probes.segment.dat").exists() and "20" in (tmp_path / "probes.dat").read_text()
     fold_probe_segment(tmp_path)                 # the segment replaces the rows from its first time on
     assert (tmp_path / "probes.dat").read_text() == "# time p1\n1 10\n2 21\n3 31\n"
     assert not (tmp_path / "probes.segment.dat").exists()

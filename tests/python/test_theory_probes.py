@@ -155,21 +155,24 @@ def test_first_contact_mask_and_passed_peaks():
     assert probes.passed(t, [0.5, 0.8, 1.0], hold=0.2).tolist() == [True, True, False]
 
 
-def synthetic_ditching_record(path, u_p=38.0, t_end=0.012):
+def synthetic_ditching_record(path, u_p=38.0, t_end=0.012, sensor_lag=0.0):
     """A probe file as fix rsph/probe writes it for run.py's row (point columns, then sensor
     columns): a peak of C_p 3 passing s at s/u_p + 1 ms, and a first-contact spike at 0.2 ms on
-    every probe; the record stops at t_end, before the peaks at 0.45 and 0.5 m."""
+    every probe; the record stops at t_end, before the peaks at 0.45 and 0.5 m. The sensor
+    columns peak sensor_lag * s (s/m) later than the point values."""
     s = np.round(np.arange(0.05, 0.55, 0.05), 4)
     t = np.arange(0.0, t_end, 2e-6)
     q = 0.5 * 1000.0 * (40.0 ** 2 + 1.5 ** 2)
     arrive = s / u_p + 1e-3
     P = 3 * q * np.exp(-((t[:, None] - arrive[None, :]) / 1e-4) ** 2)
     P[np.argmin(abs(t - 2e-4))] += 5 * q                           # the acoustic transient of the first contact
+    Ps = 3 * q * np.exp(-((t[:, None] - arrive[None, :] - sensor_lag * s[None, :]) / 1e-4) ** 2)
+    Ps[np.argmin(abs(t - 2e-4))] += 5 * q
     with open(path, "w") as f:
         f.write("# fix rsph/probe probe: synthetic\n# probes (s): " + " ".join(f"{x:g}" for x in s) + "\n")
         f.write("# time " + " ".join(f"p{k + 1}" for k in range(len(s))) + " "
                 + " ".join(f"sensor{k + 1}" for k in range(len(s))) + "\n")
-        np.savetxt(f, np.column_stack([t, 0.5 * P, P]))              # point values differ from the sensors
+        np.savetxt(f, np.column_stack([t, 0.5 * P, Ps]))             # point values differ from the sensors
     return s, arrive, q
 
 
@@ -190,3 +193,23 @@ def test_root_so_far_reads_a_running_record(tmp_path, capsys):
     main([str(tmp_path), "--alpha", "4"])
     out = capsys.readouterr().out
     assert "not passed yet" in out and "U_P over 0.15-0.4 m: 38.0" in out
+
+
+def test_sensor_width_compares_the_sensor_peaks_with_the_point_values(tmp_path, capsys):
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+    from sensor_width import compare, main
+    run = tmp_path / "run"
+    run.mkdir()
+    s, arrive, q = synthetic_ditching_record(run / "probes.dat", t_end=0.02, sensor_lag=4e-4)    # 0.4 ms per m
+    r = compare(run, alpha=4.0, chord=1.0, after=0.0)
+    assert r["s"].tolist() == [0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]       # 0.15 m to 0.8 chord
+    assert np.allclose(r["delay"], 4e-4 * r["s"], atol=2.1e-6)                      # to the 2 us record step
+    assert np.allclose(r["cp_point"], 1.5, rtol=1e-3) and np.allclose(r["cp_sensor"], 3.0, rtol=1e-3)
+    assert r["U_P_point"][0] == pytest.approx(38.0, rel=2e-3)
+    assert r["U_P_sensor"][0] == pytest.approx(1 / (1 / 38.0 + 4e-4), rel=2e-3)    # a lag growing with s: slower
+    assert compare(run, 4.0, 1.0, after=arrive[4])["s"].tolist() == [0.3, 0.35, 0.4, 0.45, 0.5]
+    main([str(run), "--alpha", "4", "--plot", str(tmp_path / "w.png")])
+    assert "(-1.5%)" in capsys.readouterr().out and (tmp_path / "w.png").stat().st_size > 0
+    np.savetxt(run / "probes.dat", np.loadtxt(run / "probes.dat")[:, :11], header="probes (s): " + " ".join(map(str, s)))
+    with pytest.raises(SystemExit, match="no sensor columns"):
+        compare(run, 4.0, 1.0, after=0.0)
