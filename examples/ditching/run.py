@@ -77,6 +77,8 @@ def main(argv=None):
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
     ap.add_argument("--width", type=float, default=20.0)
     ap.add_argument("--depth", type=float, default=6.0)
+    ap.add_argument("--behind", type=float, default=2.0,
+                    help="water between the tank's left wall and the trailing edge at the start (m)")
     ap.add_argument("--tend", type=float, default=0.0,
                     help="run length (s); default 1.4 smax / U_P,seed (3D: the root is slower, give more)")
     ap.add_argument("--smax", type=float, default=0.5, help="last probe (m from the trailing edge)")
@@ -101,6 +103,8 @@ def main(argv=None):
     if a.dx0 is None:
         a.dx0 = 0.1 if a.dim == 2 else 0.4     # the seed: 2D 100 mm, 3D 400 mm coarsest
     dx = a.dx0 / 2 ** a.levels
+    if not 0.0 < a.behind < a.width - a.chord * np.cos(np.radians(a.alpha)):
+        ap.error(f"--behind {a.behind} must leave the plate inside the tank (0 < behind < width - chord)")
     if not 0.0 < a.ds <= a.smax:
         ap.error(f"--ds {a.ds} must be in (0, smax = {a.smax}]")
     row = [round(s, 4) for s in np.arange(a.ds, a.smax + 1e-9, a.ds)]
@@ -120,7 +124,7 @@ def main(argv=None):
         except FileNotFoundError as e:
             raise SystemExit(f"--resume: {e}")
     sc = PlateScene(L=a.chord, alpha=a.alpha, U=V, Uh=U, c0=a.c0, dx=dx, width=a.width, depth=a.depth,
-                    edge_x=-a.width / 2 + 2.0, levels=a.levels, probes=pos * len(wrows),
+                    edge_x=-a.width / 2 + a.behind, levels=a.levels, probes=pos * len(wrows),
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
@@ -238,7 +242,7 @@ def main(argv=None):
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
-                   box=dict(margin=a.margin, below=a.below, nest=a.nest, frame=a.boxes), tank=dict(width=a.width, depth=a.depth),
+                   box=dict(margin=a.margin, below=a.below, nest=a.nest, frame=a.boxes), tank=dict(width=a.width, depth=a.depth, behind=a.behind),
                    separation=a.separation,
                    walldiv=a.walldiv, wallstate=a.wallstate, cfl=a.cfl, skin=sc.skin, limiter=a.limiter or "minmod", dissipation=a.dissipation or "acoustic", shift_uref=sc.shift_speed,
                    peaks=pk.tolist(), sensor=a.sensor, point=point, **{k: v for k, v in r.items() if k != "apr"})

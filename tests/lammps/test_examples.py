@@ -59,3 +59,10 @@ def test_ditching_run_too_short_for_the_root_says_so(tmp_path, capsys):
     for r in rows:
         assert float(r[col]) == pytest.approx(100 * float(r[tcol]) / 0.0055, rel=1e-6, abs=1e-9)
     assert 85.0 < float(rows[-1][col]) < 100.0
+
+
+def test_ditching_refuses_a_plate_outside_the_tank(capsys):
+    # --behind places the trailing edge that far from the left wall: it must leave the plate in the tank
+    with pytest.raises(SystemExit):
+        load("ditching").main(["--behind", "19.5", "--report", ""])
+    assert "--behind 19.5 must leave the plate inside the tank" in capsys.readouterr().err
