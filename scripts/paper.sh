@@ -108,6 +108,12 @@ run dit4_4_chord8_d12 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --
 run dit4_4_chord2_d12 examples/ditching/run.py --alpha 4 --levels 4 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.1 --depth 12 --tend 0.043
 run dit4_4_chord4_d12_s0152 examples/ditching/run.py --alpha 4 --levels 4 --chord 4 --below 5 --boxes plate --smax 3.2 --ds 0.1 --depth 12 --tend 0.083 --sensor 0.0152
 run dit4_4_chord4_d12_s0608 examples/ditching/run.py --alpha 4 --levels 4 --chord 4 --below 5 --boxes plate --smax 3.2 --ds 0.1 --depth 12 --tend 0.083 --sensor 0.0608
+# what is not scaled with dx_min: a 2 m plate at 5 levels (48 min, 1 rank beside others), and at 4 levels
+# the 24 m deep tank (stopped at 0.6 m: the same peaks as 12 m) and the trailing edge 8 m from the left
+# wall instead of 2 m (24 m wide tank; about 16 min on 2 ranks)
+run dit4_5_chord2_d12 examples/ditching/run.py --alpha 4 --levels 5 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.05 --depth 12 --tend 0.0225
+run dit4_4_chord2_d24 examples/ditching/run.py --alpha 4 --levels 4 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.1 --depth 24 --tend 0.0152
+run dit4_4_chord2_d12_b8 examples/ditching/run.py --alpha 4 --levels 4 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.1 --depth 12 --width 24 --behind 8 --tend 0.043
 # the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at
 # step 6200, 26 min on 2 ranks: this --tend ends there)
 run dit4_6_dx04_chord8_d12 examples/ditching/run.py --alpha 4 --levels 6 --dx0 0.4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.0386

@@ -126,10 +126,16 @@ def point(c):
     return (c["alpha"], tank(c), round(c["dx_min"], 12))
 
 
+def behind(c):
+    """the water between the tank's left wall and the trailing edge at the start (m): run.py's
+    --behind, 2 m before it was an option"""
+    return c.get("tank", {}).get("behind", 2.0)
+
+
 def seed_tank(c):
-    """a refined run in the seed's tank: a point of the convergence series; runs in another tank
-    and uniform runs (levels 0) go to the tank table instead"""
-    return tank(c) == TANK and c["levels"] > 0
+    """a refined run in the seed's tank, the plate started 2 m from its left wall: a point of the
+    convergence series; runs in another tank and uniform runs (levels 0) go to the tank table instead"""
+    return tank(c) == TANK and behind(c) == 2.0 and c["levels"] > 0
 
 
 def cost(c):
@@ -212,7 +218,8 @@ def default_scheme(c):
 def setup_name(c):
     """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
-    return ", ".join(plate_words(c) + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
+    wall = [f"left wall {behind(c):g} m behind"] if behind(c) != 2.0 else []
+    return ", ".join(plate_words(c) + wall + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
 
 
 def layout_name(c):
@@ -525,6 +532,7 @@ def long_variant(c):
 def variant_name(c):
     """what a long_variant run changes, in words"""
     return ", ".join(plate_words(c) + ([f"tank {tank(c)[0]:g} x {tank(c)[1]:g} m"] if tank(c) != TANK else []) +
+                     ([f"left wall {behind(c):g} m behind"] if behind(c) != 2.0 else []) +
                      (["boxes along the plate"] if layout(c)[3] == "plate" else []) + scheme_changes(c))
 
 
@@ -548,7 +556,7 @@ def plot_resolution(dit, path, plt, variants=()):
                 ax[row, j].plot(x[~ahead], y[~ahead], "o", color=col, label=lab if row == 0 else None)
                 ax[row, j].plot(x[ahead], y[ahead], "o", color=col, mfc="none",
                                 label="  wetted front ahead of the peak" if row == 0 and ahead.any() else None)
-        longer = iter(("C9", "C8", "C1", "C0"))      # a longer plate: colours of its own
+        longer = iter(("C9", "C8", "C1", "C0", "C2", "C3", "C4", "C6"))      # a longer plate: colours of its own
         for c in sorted((c for c in list(dit) + list(variants) if long_variant(c) and c["alpha"] == alpha),
                         key=lambda c: (c["levels"], chord(c), tank(c))):
             x, u, pk, ahead, lead = along_root(c)
