@@ -114,6 +114,10 @@ run dit4_4_chord4_d12_s0608 examples/ditching/run.py --alpha 4 --levels 4 --chor
 run dit4_5_chord2_d12 examples/ditching/run.py --alpha 4 --levels 5 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.05 --depth 12 --tend 0.0225
 run dit4_4_chord2_d24 examples/ditching/run.py --alpha 4 --levels 4 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.1 --depth 24 --tend 0.0152
 run dit4_4_chord2_d12_b8 examples/ditching/run.py --alpha 4 --levels 4 --chord 2 --below 5 --boxes plate --smax 1.6 --ds 0.1 --depth 12 --width 24 --behind 8 --tend 0.043
+# the left wall on the seed's 1 m plate at 4 levels, probes to P16: 2 m (the default) and 8 m behind
+# (about 11 min each, 1 rank, the two beside each other)
+run dit4_4_plate_b2 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --boxes plate --smax 0.8
+run dit4_4_plate_b8 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --boxes plate --smax 0.8 --width 26 --behind 8
 # the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at
 # step 6200, 26 min on 2 ranks: this --tend ends there)
 run dit4_6_dx04_chord8_d12 examples/ditching/run.py --alpha 4 --levels 6 --dx0 0.4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.0386
