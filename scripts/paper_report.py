@@ -132,6 +132,13 @@ def behind(c):
     return c.get("tank", {}).get("behind", 2.0)
 
 
+def tank_name(c, unit=" m"):
+    """a run's tank in words: 'W x D m' (unit '' under a 'tank (m)' heading), where the plate
+    started if not 2 m from the left wall, and '(seed)' for the seed's"""
+    wall = f", left wall {behind(c):g} m behind" if behind(c) != 2.0 else ""
+    return f"{tank(c)[0]:g} x {tank(c)[1]:g}{unit}{wall}{' (seed)' if seed_tank(c) else ''}"
+
+
 def seed_tank(c):
     """a refined run in the seed's tank, the plate started 2 m from its left wall: a point of the
     convergence series; runs in another tank and uniform runs (levels 0) go to the tank table instead"""
@@ -218,8 +225,7 @@ def default_scheme(c):
 def setup_name(c):
     """the boxes, the separation and the wall's div v0 of a run, in words (the report's last column)"""
     sep = f"separation {separation(c) / 1e5:g} bar" if separation(c) >= 0 else "no separation"
-    wall = [f"left wall {behind(c):g} m behind"] if behind(c) != 2.0 else []
-    return ", ".join(plate_words(c) + wall + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
+    return ", ".join(plate_words(c) + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
 
 
 def layout_name(c):
@@ -366,13 +372,12 @@ def tank_table(runs):
              "against the other kind here: max peak-time difference (ms), max C_p difference |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in runs:
-        w, d = tank(c)
         uni = uniform_particles(c)
         ref = REF_DITCH.get(c["alpha"], np.nan)
         named = " / ".join(f"{c['named_cp'][k]:.2f}" if k in c.get("named_cp", {}) else "-" for k in ("P4", "P8", "P16"))
         dt, dcp = twin_difference(c, twin(c, runs))
         vs = f"{dt:.3f}, {dcp * 100:.1f}%" if np.isfinite(dt) else "-"
-        lines.append(f"| {c['alpha']:g} | {w:g} x {d:g}{' (seed)' if seed_tank(c) else ''} | {c['levels']} | {c['dx_min'] * 1e3:.4g} | {c['natoms']} | "
+        lines.append(f"| {c['alpha']:g} | {tank_name(c, unit='')} | {c['levels']} | {c['dx_min'] * 1e3:.4g} | {c['natoms']} | "
                      f"{uni:.3g} | {uni / c['natoms']:.1f} | {c['nprocs']} | {c['steps']} | {c['wall']:.0f} | "
                      f"{c['steps'] * c['natoms'] / c['wall']:.2g} | {c['U_P']:.2f} +- {c['U_P_sd']:.2f} | "
                      f"{(c['U_P'] / ref - 1) * 100:+.1f}% | {named} | {vs} |")
@@ -391,7 +396,7 @@ def plot_tanks(runs, path, plt):
         x = x * c["dx_min"]
         col = "k" if seed_tank(c) else f"C{tanks.index(point(c)) % 10}"
         uni = c["levels"] == 0
-        lab = (f"{c['alpha']:g} deg, tank {tank(c)[0]:g} x {tank(c)[1]:g} m{' (seed)' if seed_tank(c) else ''}, "
+        lab = (f"{c['alpha']:g} deg, tank {tank_name(c)}, "
                f"dx_min {c['dx_min'] * 1e3:.4g} mm, "
                + ("uniform" if uni else f"{c['levels']} levels, {layout_name(c)}"))
         for k, y in enumerate((u, pk)):
@@ -531,8 +536,7 @@ def long_variant(c):
 
 def variant_name(c):
     """what a long_variant run changes, in words"""
-    return ", ".join(plate_words(c) + ([f"tank {tank(c)[0]:g} x {tank(c)[1]:g} m"] if tank(c) != TANK else []) +
-                     ([f"left wall {behind(c):g} m behind"] if behind(c) != 2.0 else []) +
+    return ", ".join(plate_words(c) + ([f"tank {tank_name(c)}"] if not seed_tank(c) else []) +
                      (["boxes along the plate"] if layout(c)[3] == "plate" else []) + scheme_changes(c))
 
 
