@@ -14,6 +14,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from riemannsph.probes import LATE_SKIP_DX, past_transition, propagation_speed, root_probes  # noqa: E402
+from riemannsph.plots import save_figure  # noqa: E402
 from riemannsph.theory import DITCHING_U, DITCHING_U_P, DITCHING_V  # noqa: E402
 
 REF_VERTICAL = 117.0                     # seed Table 1, SPH, Ma = 0.01
@@ -497,9 +498,7 @@ def plot_current(vert, dit, path, plt):
     ax.set_title("walldiv mirror; ditching with separation 1 bar and boxes 8 R deep", fontsize=9)
     ax.legend(fontsize=7, loc="center")          # the middle of the log axis stays empty
     ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    print(f"plot: {path}")
+    save_figure(fig, path)
 
 
 Q_DITCH = 0.5 * 1000.0 * (DITCHING_U ** 2 + DITCHING_V ** 2)     # eq. 6's dynamic pressure [Pa]
@@ -582,9 +581,7 @@ def plot_resolution(dit, path, plt, variants=()):
             if row < 2:
                 ax[row, j].legend(fontsize=7)
             ax[row, j].grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    print(f"plot: {path}")
+    save_figure(fig, path)
 
 
 if __name__ == "__main__":

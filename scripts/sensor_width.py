@@ -18,6 +18,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from riemannsph import probes  # noqa: E402
+from riemannsph.plots import save_figure  # noqa: E402
 from root_so_far import root_so_far  # noqa: E402
 
 
@@ -71,9 +72,7 @@ def main(argv=None):
             x.legend(fontsize=7)
             x.grid(alpha=0.3)
         fig.suptitle(f"sensor averages against point values, {a.alpha:g} deg", fontsize=10)
-        fig.tight_layout()
-        fig.savefig(a.plot, dpi=110)
-        print(f"plot: {a.plot}")
+        save_figure(fig, a.plot)
     return 0
 
 

@@ -14,6 +14,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import run_input, theory  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
+from riemannsph.plots import save_figure  # noqa: E402
 
 RHO0, G, H, W = 1000.0, 9.81, 1.0, 2.0
 # the boxes of in.apr_tank (fractions of W and H)
@@ -112,9 +113,7 @@ def main(argv=None):
     fig.colorbar(sc, ax=ax[1], label=r"$|v|/\sqrt{gH}$ (active particles)")
     ax[1].set_aspect("equal")
     ax[1].set_title(f"t = {a.tend:g} sqrt(H/g), 3 levels, H/dx0 = {a.nx}")
-    fig.tight_layout()
-    fig.savefig(out / "apr_hydrostatic.png", dpi=110)
-    print(f"plot: {out / 'apr_hydrostatic.png'}")
+    save_figure(fig, out / "apr_hydrostatic.png")
     return finish(checks, a.report)
 
 

@@ -17,6 +17,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import run_input  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
+from riemannsph.plots import save_figure  # noqa: E402
 
 RHO0, G, H, W = 1000.0, 9.81, 1.0, 4.0
 C0 = 1480.0
@@ -106,9 +107,7 @@ def main(argv=None):
     ax[1].set_aspect("equal")
     ax[1].legend(loc="upper right", markerscale=5)
     ax[1].set_title(f"active particles after the boxes moved {a.travel:g} m at {a.vbox:g} m/s")
-    fig.tight_layout()
-    fig.savefig(out / "apr_translate.png", dpi=110)
-    print(f"plot: {out / 'apr_translate.png'}")
+    save_figure(fig, out / "apr_translate.png")
     return finish(checks, a.report)
 
 

@@ -14,6 +14,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(HERE))
 from riemannsph.checks import Check, finish  # noqa: E402
+from riemannsph.plots import save_figure  # noqa: E402
 from run import TMAX, simulate  # noqa: E402
 
 
@@ -51,9 +52,7 @@ def main(argv=None):
     ax.set_ylabel("Z = x_front / a")
     ax.set_xlim(0, TMAX)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(out / "dambreak_apr.png", dpi=110)
-    print(f"plot: {out / 'dambreak_apr.png'}")
+    save_figure(fig, out / "dambreak_apr.png")
     return finish(checks, a.report)
 
 

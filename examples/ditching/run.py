@@ -278,9 +278,7 @@ def main(argv=None):
     ax[1].set_ylabel("s from the trailing edge [m]")
     ax[1].set_title(f"U_P: seed SPH {ref['sph']}, potential flow {ref['pot']} m/s", fontsize=9)
     ax[1].legend()
-    fig.tight_layout()
-    fig.savefig(out / "ditching.png", dpi=110)
-    print(f"plot: {out / 'ditching.png'}")
+    plots.save_figure(fig, out / "ditching.png")
     if a.snapshots and a.dim == 2:
         face_view(sc, out, q, a, dx)
     if len(wrows) > 1:
@@ -343,9 +341,7 @@ def top_view(t, P, w, s, q, out, a, dx):
     ax[0].set_ylabel("w across the plate [m]")
     fig.suptitle(f"3D ditching {a.alpha:g} deg, {a.levels} levels, dx_min = {dx*1e3:.4g} mm: top view of the "
                  f"plate face (motion to +s)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(out / "top_view.png", dpi=110)
-    print(f"plot: {out / 'top_view.png'}")
+    plots.save_figure(fig, out / "top_view.png")
     for f in fits:
         print(f"INFO  ditching       peak front at t = {f['t']*1e3:.2f} ms: s_f(w) = {f['s0']:.3f} - "
               f"{f['k']:.2f} w^2 (rms misfit {f['resid']*1e3:.1f} mm); s_f at w = {[round(float(x), 3) for x in f['s_front']]}")

@@ -13,6 +13,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import run_input  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
+from riemannsph.plots import save_figure  # noqa: E402
 
 RHO0, G, H, W = 1000.0, 9.81, 1.0, 1.0
 
@@ -64,9 +65,7 @@ def main(argv=None):
     fig.colorbar(sc, ax=ax[1], label=r"$|v|/\sqrt{gH}$")
     ax[1].set_aspect("equal")
     ax[1].set_title(f"t = {a.tend:g} sqrt(H/g), H/dx = {a.nx}")
-    fig.tight_layout()
-    fig.savefig(out / "hydrostatic.png", dpi=110)
-    print(f"plot: {out / 'hydrostatic.png'}")
+    save_figure(fig, out / "hydrostatic.png")
     return finish(checks, a.report)
 
 

@@ -120,9 +120,7 @@ def main(argv=None):
     ax[1].set_ylabel("s along the plate [m]")
     ax[1].set_title("U_P: paper SPH 117, exp. 104, Wagner 134.8 m/s", fontsize=9)
     ax[1].legend()
-    fig.tight_layout()
-    fig.savefig(out / "plate4deg.png", dpi=110)
-    print(f"plot: {out / 'plate4deg.png'}")
+    plots.save_figure(fig, out / "plate4deg.png")
     # pressure field around the spray root (largest pressure of a mid-run frame), read with MDAnalysis
     frames = plots.read_dump(out / "snap.dump", columns=("c_st[1]", "i_rsph_apr") if a.levels else ("c_st[1]",))
     mid = frames[len(frames) // 2]

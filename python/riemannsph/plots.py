@@ -5,6 +5,13 @@ from pathlib import Path
 import numpy as np
 
 
+def save_figure(fig, path, dpi=110):
+    """Lay the figure out, write it to path and say where it went (the examples' one way)."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    print(f"plot: {path}")
+
+
 def read_dump(path, columns=("c_st[1]",)):
     """All frames of a LAMMPS custom dump (id type x y z + columns) through MDAnalysis.
     Returns a list of dicts: time step, positions (n, 3) sorted by id, and the columns.

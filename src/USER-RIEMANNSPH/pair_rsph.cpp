@@ -25,6 +25,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
@@ -123,6 +125,20 @@ void PairRsph::settings(int narg, char **arg)
   walldiv_mirror = 1;
   wall_muscl = 0;
   diss_limited = 0;
+  // keyword WORD with WORD one of names: its index in names, or an error that lists them
+  auto word = [&](int iarg, std::initializer_list<const char *> names) -> int {
+    const std::string kw = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph " + kw, error);
+    int k = 0;
+    std::string known;
+    for (const char *n : names) {
+      if (strcmp(arg[iarg + 1], n) == 0) return k;
+      known += (k ? (k + 1 == (int) names.size() ? " or " : ", ") : "") + std::string(n);
+      k++;
+    }
+    error->all(FLERR, "pair_style rsph: unknown {} '{}' (use {})", kw, arg[iarg + 1], known);
+    return -1;
+  };
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "support") == 0) {
@@ -131,18 +147,10 @@ void PairRsph::settings(int narg, char **arg)
       if (support <= 1.0)
         error->all(FLERR, "pair_style rsph: support (kernel radius R/dx) must be > 1, got {}",
                    support);
-      iarg += 2;
     } else if (strcmp(arg[iarg], "limiter") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph limiter", error);
-      const std::string l = arg[iarg + 1];
-      if (l == "minmod") limiter = Limiter::MINMOD;
-      else if (l == "vanleer") limiter = Limiter::VANLEER;
-      else if (l == "none") limiter = Limiter::NONE;
-      else if (l == "first") limiter = Limiter::FIRSTORDER;
-      else
-        error->all(FLERR, "pair_style rsph: unknown limiter '{}' (use minmod, vanleer, none or first)",
-                   l);
-      iarg += 2;
+      static const Limiter by_word[] = {Limiter::MINMOD, Limiter::VANLEER, Limiter::NONE,
+                                        Limiter::FIRSTORDER};
+      limiter = by_word[word(iarg, {"minmod", "vanleer", "none", "first"})];
     } else if (strcmp(arg[iarg], "separation") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph separation", error);
       wall_tension = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -150,35 +158,17 @@ void PairRsph::settings(int narg, char **arg)
         error->all(FLERR,
                    "pair_style rsph: separation (the tension a wall holds, pressure units) must "
                    "be >= 0, got {}", wall_tension);
-      iarg += 2;
     } else if (strcmp(arg[iarg], "dissipation") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph dissipation", error);
-      const std::string w = arg[iarg + 1];
-      if (w == "acoustic") diss_limited = 0;
-      else if (w == "limited") diss_limited = 1;
-      else
-        error->all(FLERR, "pair_style rsph: unknown dissipation '{}' (use acoustic or limited)", w);
-      iarg += 2;
+      diss_limited = word(iarg, {"acoustic", "limited"});
     } else if (strcmp(arg[iarg], "walldiv") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph walldiv", error);
-      const std::string w = arg[iarg + 1];
-      if (w == "mirror") walldiv_mirror = 1;
-      else if (w == "body") walldiv_mirror = 0;
-      else
-        error->all(FLERR, "pair_style rsph: unknown walldiv '{}' (use mirror or body)", w);
-      iarg += 2;
+      walldiv_mirror = word(iarg, {"body", "mirror"});
     } else if (strcmp(arg[iarg], "wallstate") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph wallstate", error);
-      const std::string w = arg[iarg + 1];
-      if (w == "particle") wall_muscl = 0;
-      else if (w == "muscl") wall_muscl = 1;
-      else
-        error->all(FLERR, "pair_style rsph: unknown wallstate '{}' (use particle or muscl)", w);
-      iarg += 2;
+      wall_muscl = word(iarg, {"particle", "muscl"});
     } else
       error->all(FLERR,
                  "pair_style rsph: unknown keyword '{}' (known: support, limiter, separation, dissipation, "
                  "walldiv, wallstate)", arg[iarg]);
+    iarg += 2;
   }
 }
 

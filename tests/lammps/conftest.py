@@ -10,6 +10,31 @@ sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import open_lammps, run_input  # noqa: E402
 
 DAMBREAK = ROOT / "examples" / "dambreak" / "in.dambreak"
+LMP = os.environ.get("RSPH_LMP", "lmp")
+PLUGIN = ROOT / "build" / "riemannsphplugin.so"
+
+
+def child_env():
+    """This process's environment without its Open MPI / PMIx variables: pytest may be an MPI
+    singleton already, and a child lmp or mpirun must not inherit that."""
+    return {k: v for k, v in os.environ.items()
+            if not k.startswith(("PMIX_", "OPAL_", "OMPI_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+
+
+def run_dambreak_lmp(nprocs, out, variables):
+    """examples/dambreak/in.dambreak through the lmp binary on nprocs ranks (mpirun when > 1),
+    with -var NAME VALUE for each of variables; out is its output folder. Fails on a non-zero exit."""
+    import subprocess
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = [LMP, "-in", str(DAMBREAK), "-log", "none", "-screen", "none", "-var", "plugin", str(PLUGIN),
+           "-var", "out", str(out)]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    if nprocs > 1:
+        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
+    r = subprocess.run(cmd, cwd=DAMBREAK.parent, timeout=600, env=child_env(), capture_output=True,
+                       text=True)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
 
 
 @pytest.fixture

@@ -1,16 +1,10 @@
 """fix rsph/apr: splitting keeps mass and momentum, the refinement follows a moving box
 and derefines behind it, np 2 equals np 1, restart continues identically, bad input."""
-import os
-import subprocess
-
 import numpy as np
 import pytest
-from conftest import DAMBREAK, ROOT, error_of, state
+from conftest import error_of, run_dambreak_lmp, state
 
 from riemannsph import open_lammps
-
-LMP = os.environ.get("RSPH_LMP", "lmp")
-PLUGIN = ROOT / "build" / "riemannsphplugin.so"
 
 
 def tank(L, nx=10, vbox=0.0, boxes=((0.3, 0.7, 0.2, 0.6),), c0=40.0, extra="", apr_extra="", ride=None,
@@ -175,15 +169,7 @@ def test_turned_box_refines_the_turned_region_and_keeps_the_mass(lmp):
 
 
 def run_lmp(nprocs, out):
-    out.mkdir(parents=True, exist_ok=True)
-    cmd = [LMP, "-in", str(DAMBREAK), "-log", "none", "-screen", "none", "-var", "plugin", str(PLUGIN),
-           "-var", "nx", "12", "-var", "nrun", "700", "-var", "apr", "1", "-var", "out", str(out)]
-    if nprocs > 1:
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("PMIX_", "OPAL_", "OMPI_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
-    r = subprocess.run(cmd, cwd=DAMBREAK.parent, timeout=600, env=env, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    run_dambreak_lmp(nprocs, out, {"nx": 12, "nrun": 700, "apr": 1})
     return np.loadtxt(out / "final_12.dump", skiprows=9)
 
 

@@ -119,15 +119,13 @@ def test_periodic_helper_runs(lmp):
 
 
 def test_autoload_through_lammps_plugin_path(tmp_path):
-    import os
     import subprocess
     inp = tmp_path / "in.auto"
     inp.write_text(SETUP + "pair_style rsph\npair_coeff * * 0.01\n"
                    "fix int all rsph/integrate eos 1 1000 20 7 0\nrun 5\n")
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("PMIX_", "OPAL_", "OMPI_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+    env = conftest.child_env()
     env["LAMMPS_PLUGIN_PATH"] = str(ROOT / "build")
-    r = subprocess.run([os.environ.get("RSPH_LMP", "lmp"), "-in", str(inp), "-log", "none"],
+    r = subprocess.run([conftest.LMP, "-in", str(inp), "-log", "none"],
                        capture_output=True, text=True, env=env, timeout=120)
     assert r.returncode == 0, r.stdout[-2000:]
     assert "Loaded 1 plugins from" in r.stdout

@@ -1,13 +1,7 @@
 """mpirun -np 2 gives the serial particle states to 1e-10 after 500 dam-break
 steps; newton off gives the newton-on states."""
-import os
-import subprocess
-
 import numpy as np
-from conftest import DAMBREAK, ROOT, run_dambreak, state
-
-LMP = os.environ.get("RSPH_LMP", "lmp")
-PLUGIN = ROOT / "build" / "riemannsphplugin.so"
+from conftest import run_dambreak, run_dambreak_lmp, state
 
 
 def read_dump(path):
@@ -15,18 +9,8 @@ def read_dump(path):
     return d[np.argsort(d[:, 0])]
 
 
-def run_lmp(nprocs, out, extra=()):
-    out.mkdir(parents=True, exist_ok=True)
-    cmd = [LMP, "-in", str(DAMBREAK), "-log", "none", "-screen", "none", "-var", "plugin", str(PLUGIN),
-           "-var", "nx", "25", "-var", "nrun", "500", "-var", "out", str(out), *extra]
-    if nprocs > 1:
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
-    # this pytest process may be an MPI singleton already: do not leak its
-    # Open MPI / PMIx variables into the child mpirun
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("PMIX_", "OPAL_", "OMPI_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
-    r = subprocess.run(cmd, cwd=DAMBREAK.parent, timeout=600, env=env, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+def run_lmp(nprocs, out):
+    run_dambreak_lmp(nprocs, out, {"nx": 25, "nrun": 500})
     return read_dump(out / "final_25.dump")
 
 
