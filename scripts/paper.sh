@@ -118,6 +118,15 @@ run dit4_4_chord2_d12_b8 examples/ditching/run.py --alpha 4 --levels 4 --chord 2
 # (about 11 min each, 1 rank, the two beside each other)
 run dit4_4_plate_b2 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --boxes plate --smax 0.8
 run dit4_4_plate_b8 examples/ditching/run.py --alpha 4 --levels 4 --below 5 --boxes plate --smax 0.8 --width 26 --behind 8
+# the left wall at 10 deg, boxes deep: 4 and 5 levels with the trailing edge 8 m from it (26 m wide tank;
+# 9 and 29 min, 1 rank each, the two beside each other; 2026-12-18), and 5 levels to 0.7 m (resumed here
+# from the 0.5 m run's step-8000 restart file with --smax 0.7 --tend 0.041: 20 min more on 1 rank)
+run dit10_4_deep_b8 examples/ditching/run.py --levels 4 --below 5 --width 26 --behind 8
+run dit10_5_deep_b8 examples/ditching/run.py --levels 5 --below 5 --width 26 --behind 8
+run dit10_5_deep_b8_07 examples/ditching/run.py --levels 5 --below 5 --width 26 --behind 8 --smax 0.7 --tend 0.041
+# 4 deg, 4 levels, the 8 m plate of dit4_4_chord8_d12 with the trailing edge 12 m from the left wall
+# (30 m x 12 m tank; 1 rank beside other runs, 2026-12-18)
+run dit4_4_chord8_d12_b12 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 4.0 --ds 0.2 --depth 12 --width 30 --behind 12 --tend 0.1
 # the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at
 # step 6200, 26 min on 2 ranks: this --tend ends there)
 run dit4_6_dx04_chord8_d12 examples/ditching/run.py --alpha 4 --levels 6 --dx0 0.4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.0386

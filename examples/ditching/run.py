@@ -166,6 +166,9 @@ def main(argv=None):
               f"run longer (--tend) or put the probes closer (--ds)", flush=True)
     # the wetted front (first |p| > 5% of q): ahead of the peak by < 1 ms while the root is sharp
     tw = probes.wet_times(t, P, 0.05 * q)
+    for k in np.nonzero(probes.added_wet(Pall[:, :n], 0.05 * q))[0]:
+        print(f"WARN  ditching       probe s = {s[k]:g} m was added at a resume and already wet then "
+              f"(|C_p| > 0.05 at its first value): its peak may lie before the resume", flush=True)
     kw = keep & np.isfinite(tw)
     up_wet, sd_wet = fit(kw, tw)
     local = dict(peak=probes.local_speeds(s[keep], tp[keep], 3), wet=probes.local_speeds(s[kw], tw[kw], 3))

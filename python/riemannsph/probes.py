@@ -28,10 +28,21 @@ def moving_average(t, p, target_rate):
 
 
 def peak_times(t, p):
-    """Time and value of the maximum of each probe column."""
+    """Time and value of the maximum of each probe column (nan, where a probe was added at a
+    resume and has no value yet, is passed over; a column of nan gives nan)."""
     p = np.atleast_2d(np.asarray(p, float).T).T
-    k = np.argmax(p, axis=0)
+    k = np.argmax(np.where(np.isnan(p), -np.inf, p), axis=0)
     return np.asarray(t)[k], p[k, np.arange(p.shape[1])]
+
+
+def added_wet(p, level):
+    """Which probe columns start with nan (added at a resume) and are already above level
+    (|p| > level) at their first value: their peak may lie before the resume, unrecorded."""
+    p = np.atleast_2d(np.asarray(p, float).T).T
+    ok = np.isfinite(p)
+    first = np.argmax(ok, axis=0)
+    v = p[first, np.arange(p.shape[1])]
+    return ~ok[0] & ok.any(axis=0) & (np.abs(v) > level)
 
 
 def wet_times(t, p, level):

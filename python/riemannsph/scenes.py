@@ -70,15 +70,52 @@ def newest_restart(out):
     return max(files, key=restart_step)
 
 
+def _probe_layout(head):
+    """(probe names, number of column blocks) from a probe file's header: the '# probes (s...):'
+    line names the probes, the '# time ...' line has one block (p, sensor, filtered) per probe"""
+    names = next((x.split(":", 1)[1].split() for x in head if x.startswith("# probes")), None)
+    cols = next((x.split()[2:] for x in head if x.startswith("# time")), None)
+    if not names or cols is None or len(cols) % len(names):
+        return None, None
+    return names, len(cols) // len(names)
+
+
+def widen_probe_rows(head, rows, new_head):
+    """The rows of a record made with head's probes, in the columns of new_head (a run resumed
+    with more probes: --smax or --ds changed): a probe of new_head that head did not have reads
+    nan before the resume. Raises ValueError where new_head drops a probe or changes the blocks."""
+    old, nb = _probe_layout(head)
+    new, nb2 = _probe_layout(new_head)
+    if old == new:
+        return rows
+    if old is None or new is None or nb != nb2 or not set(old) <= set(new):
+        raise ValueError(f"a resumed run must keep the probes it had and their outputs: had "
+                         f"{old} x {nb} columns, now {new} x {nb2}")
+    where = [old.index(x) if x in old else None for x in new]
+    out = []
+    for r in rows:
+        v = r.split()
+        if len(v) != 1 + nb * len(old):
+            raise ValueError(f"a probe row of {len(v)} columns where {1 + nb * len(old)} were expected: {r[:80]}")
+        w = [v[0]] + [v[1 + b * len(old) + k] if k is not None else "nan" for b in range(nb) for k in where]
+        out.append(" ".join(w) + "\n")
+    return out
+
+
 def _record_rows(out):
     """(header, rows) of a run's probe record: probes.dat, with the rows of a resumed segment
-    (probes.segment.dat, while that run goes on) replacing its rows from the segment's first time"""
+    (probes.segment.dat, while that run goes on) replacing its rows from the segment's first time.
+    A segment with more probes (a run resumed with --smax or --ds changed) gives its header, and
+    the earlier rows read nan at the probes they did not have."""
     head, rows = _probe_rows(Path(out) / "probes.dat")
     head2, rows2 = _probe_rows(Path(out) / "probes.segment.dat")
     if rows2:
         t_first = float(rows2[0].split()[0])
-        rows = [x for x in rows if float(x.split()[0]) < t_first] + rows2
-        head = head or head2
+        rows = [x for x in rows if float(x.split()[0]) < t_first]
+        if head and head2:
+            rows = widen_probe_rows(head, rows, head2)
+        rows += rows2
+        head = head2 or head
     return head, rows
 
 

@@ -12,6 +12,7 @@ import shutil
 import numpy as np
 import pytest
 
+from riemannsph import probes
 from riemannsph.scenes import (PlateScene, fold_probe_segment, newest_restart, read_probe_record, restart_step,
                                wall_at_step)
 
@@ -73,3 +74,30 @@ def test_fold_probe_segment(tmp_path):
     fold_probe_segment(tmp_path)                 # the segment replaces the rows from its first time on
     assert (tmp_path / "probes.dat").read_text() == "# time p1\n1 10\n2 21\n3 31\n"
     assert not (tmp_path / "probes.segment.dat").exists()
+
+
+def test_a_segment_with_more_probes_widens_the_record(tmp_path):
+    """A run resumed with probes added (--smax 0.7 after 0.5): the earlier rows read nan there,
+    the record takes the segment's header, and a segment that drops a probe is refused."""
+    head = "# fix rsph/probe probe: ...\n# probes (s): 0.1 0.2\n# time p1 p2 sensor1 sensor2\n"
+    (tmp_path / "probes.dat").write_text(head + "1 10 20 11 21\n2 12 22 13 23\n3 14 24 15 25\n")
+    head3 = "# fix rsph/probe probe: ...\n# probes (s): 0.1 0.2 0.3\n# time p1 p2 p3 sensor1 sensor2 sensor3\n"
+    (tmp_path / "probes.segment.dat").write_text(head3 + "3 16 26 36 17 27 37\n4 18 28 38 19 29 39\n")
+    t, P = read_probe_record(tmp_path)
+    assert t.tolist() == [1, 2, 3, 4]
+    assert P[:, 0].tolist() == [10, 12, 16, 18] and P[:, 4].tolist() == [21, 23, 27, 29]
+    assert np.isnan(P[:2, 2]).all() and np.isnan(P[:2, 5]).all() and P[2:, 5].tolist() == [37, 39]
+    fold_probe_segment(tmp_path)
+    text = (tmp_path / "probes.dat").read_text()
+    assert text.startswith(head3) and "2 12 22 nan 13 23 nan\n" in text
+    tp, pk = probes.peak_times(*read_probe_record(tmp_path))
+    assert tp.tolist() == [4, 4, 4, 4, 4, 4] and pk[2] == 38     # nan is passed over
+    (tmp_path / "probes.segment.dat").write_text(head + "5 1 2 3 4\n")
+    with pytest.raises(ValueError, match="must keep the probes"):
+        read_probe_record(tmp_path)
+
+
+def test_added_wet_names_the_probes_added_when_already_wet():
+    nan = np.nan
+    p = np.array([[1.0, nan, nan], [2.0, 0.01, nan], [3.0, 0.5, 0.9], [0.0, 0.6, 0.2]])
+    assert probes.added_wet(p, 0.05).tolist() == [False, False, True]
