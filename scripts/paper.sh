@@ -125,8 +125,9 @@ run dit10_4_deep_b8 examples/ditching/run.py --levels 4 --below 5 --width 26 --b
 run dit10_5_deep_b8 examples/ditching/run.py --levels 5 --below 5 --width 26 --behind 8
 run dit10_5_deep_b8_07 examples/ditching/run.py --levels 5 --below 5 --width 26 --behind 8 --smax 0.7 --tend 0.041
 # 4 deg, 4 levels, the 8 m plate of dit4_4_chord8_d12 with the trailing edge 12 m from the left wall
-# (30 m x 12 m tank; 1 rank beside other runs, 2026-12-18)
-run dit4_4_chord8_d12_b12 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 4.0 --ds 0.2 --depth 12 --width 30 --behind 12 --tend 0.1
+# (30 m x 12 m tank), probes to 5.6 m (896 dx_min): 6236 s (2026-12-18: 76 min on 1 rank beside other
+# runs to 0.1 s, then resumed twice on 2 ranks with --smax 4.8 --tend 0.122 and --smax 5.6 --tend 0.145)
+run dit4_4_chord8_d12_b12_56 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 5.6 --ds 0.2 --depth 12 --width 30 --behind 12 --tend 0.145
 # the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at
 # step 6200, 26 min on 2 ranks: this --tend ends there)
 run dit4_6_dx04_chord8_d12 examples/ditching/run.py --alpha 4 --levels 6 --dx0 0.4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.0386
