@@ -65,6 +65,7 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   kinvR = kcoef = nullptr;
   acc = grad = gradc = normal = nullptr;
   nearpassive = nullptr;
+  mix_built = -1;
   nacc = ngrad = 0;
   commstage = COMM_NONE;
   wall = nullptr;
@@ -774,37 +775,83 @@ template <int DIM> void PairRsph::interpolate_passive()
   const int nn = newton ? nall : nlocal;
   for (int i = 0; i < nn; i++)
     for (int c = 0; c < 5; c++) acc[i][c] = 0.0;
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  auto add = [&](int to, int from, double w) {
-    double *s = acc[to];
-    s[0] += w;
-    s[1] += w * rho[from];
-    for (int a = 0; a < DIM; a++) s[2 + a] += w * v[from][a];
-  };
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    if (wall[itype]) continue;
-    const int pi = pflag[i] & 1;
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      if (wall[jtype]) continue;
-      const int pj = pflag[j] & 1;
-      if (pi == pj) continue;    // only active -> passive
-      double rsq = 0.0;
-      for (int a = 0; a < DIM; a++) {
-        const double d = x[j][a] - x[i][a];
-        rsq += d * d;
+  if (mix_built != neighbor->ncalls) {
+    mix_built = neighbor->ncalls;
+    mixrow.clear();
+    mixstart.assign(1, 0);
+    mixj.clear();
+    const int inum = list->inum;
+    const int *ilist = list->ilist, *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (wall[type[i]]) continue;
+      const int pi = pflag[i] & 1;
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      const size_t n0 = mixj.size();
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (wall[type[j]] || (pflag[j] & 1) == pi) continue;    // only active -> passive
+        mixj.push_back(j);
       }
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const double w = wendland_w<DIM>(sqrt(rsq), cut[itype][jtype]);
-      if (pi) add(i, j, w * vol[j]);
-      else if (newton || j < nlocal) add(j, i, w * vol[i]);
+      if (mixj.size() > n0) {
+        mixrow.push_back(i);
+        mixstart.push_back((int) mixj.size());
+      }
+    }
+  }
+  // the kernel's normalisation per type pair, out of the pair loop
+  const int nt = atom->ntypes;
+  wnorm.resize((size_t) (nt + 1) * (nt + 1));
+  for (int a = 1; a <= nt; a++)
+    for (int b = 1; b <= nt; b++) wnorm[a * (nt + 1) + b] = wendland_norm<DIM>(cut[a][b]);
+  const int nrow = (int) mixrow.size();
+  for (int r = 0; r < nrow; r++) {
+    const int i = mixrow[r];
+    const int itype = type[i];
+    const double *cutsqi = cutsq[itype], *cuti = cut[itype];
+    const double *normi = &wnorm[itype * (nt + 1)];
+    const double xi[3] = {x[i][0], x[i][1], x[i][2]};
+    if (pflag[i] & 1) {
+      // passive i: its sums stay in registers through the row (each add in the order of
+      // the list, as a scatter to acc[i] would make them)
+      double s[5];
+      for (int c = 0; c < 5; c++) s[c] = acc[i][c];
+      for (int k = mixstart[r]; k < mixstart[r + 1]; k++) {
+        const int j = mixj[k];
+        const int jtype = type[j];
+        double rsq = 0.0;
+        for (int a = 0; a < DIM; a++) {
+          const double d = x[j][a] - xi[a];
+          rsq += d * d;
+        }
+        if (rsq >= cutsqi[jtype]) continue;
+        const double w = wendland_w_normed(sqrt(rsq), cuti[jtype], normi[jtype]) * vol[j];
+        s[0] += w;
+        s[1] += w * rho[j];
+        for (int a = 0; a < DIM; a++) s[2 + a] += w * v[j][a];
+      }
+      for (int c = 0; c < 5; c++) acc[i][c] = s[c];
+    } else {
+      const double Vi = vol[i], rhoi = rho[i];
+      const double vi[3] = {v[i][0], v[i][1], v[i][2]};
+      for (int k = mixstart[r]; k < mixstart[r + 1]; k++) {
+        const int j = mixj[k];
+        if (!newton && j >= nlocal) continue;
+        const int jtype = type[j];
+        double rsq = 0.0;
+        for (int a = 0; a < DIM; a++) {
+          const double d = x[j][a] - xi[a];
+          rsq += d * d;
+        }
+        if (rsq >= cutsqi[jtype]) continue;
+        const double w = wendland_w_normed(sqrt(rsq), cuti[jtype], normi[jtype]) * Vi;
+        double *sj = acc[j];
+        sj[0] += w;
+        sj[1] += w * rhoi;
+        for (int a = 0; a < DIM; a++) sj[2 + a] += w * vi[a];
+      }
     }
   }
   if (newton) {

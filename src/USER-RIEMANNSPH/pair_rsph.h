@@ -83,6 +83,13 @@ class PairRsph : public Pair {
   std::vector<int> lvl;           // refinement level of each atom type (pairs of two levels skip)
   std::vector<double> wall_accel;    // 3 per type
   std::vector<int> cjlist, cjstart;    // pairs inside the cutoff, written by pass 1
+  // the active-passive fluid pairs of the neighbour list, the only ones the passive
+  // interpolation reads: rows mixrow (atom i) with partners mixj[mixstart[r]..mixstart[r+1]),
+  // in list order. Rebuilt with the list: the flags change only where it is rebuilt
+  // (fix rsph/apr refines in pre_exchange)
+  std::vector<int> mixrow, mixstart, mixj;
+  std::vector<double> wnorm;    // the kernel's normalisation per type pair
+  bigint mix_built;    // neighbor->ncalls when mixi/mixj were made
 
   void allocate();
   void grow();
