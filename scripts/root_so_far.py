@@ -16,13 +16,18 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from riemannsph import probes, theory  # noqa: E402
-from riemannsph.scenes import read_probe_record  # noqa: E402
+from riemannsph.scenes import read_probe_record, record_probe_names  # noqa: E402
 
 U, V, RHO = theory.DITCHING_U, theory.DITCHING_V, 1000.0
 
 
 def probe_positions(path):
-    """The positions along the plate from the probe file's '# probes (s): ...' header line."""
+    """The positions along the plate from the probe file's '# probes (s): ...' header line (in a
+    run dir's probes.dat, that of the record, i.e. of a resumed segment with more probes)."""
+    if Path(path).name == "probes.dat":
+        names = record_probe_names(Path(path).parent)
+        if names:
+            return np.array([float(x) for x in names])
     with open(path) as f:
         for line in f:
             if not line.startswith("#"):

@@ -119,6 +119,13 @@ def _record_rows(out):
     return head, rows
 
 
+def record_probe_names(out):
+    """The probe names (positions along the plate, as text) of a run's probe record: those of
+    the resumed segment still going where it has more (run.py --smax or --ds changed)"""
+    names, _ = _probe_layout(_record_rows(out)[0])
+    return names
+
+
 def read_probe_record(out):
     """(t, P[n_t, n_columns]) of a run's whole probe record, also while a resumed run is still
     writing its segment (the files are left as they are)"""

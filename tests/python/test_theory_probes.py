@@ -195,6 +195,32 @@ def test_root_so_far_reads_a_running_record(tmp_path, capsys):
     assert "not passed yet" in out and "U_P over 0.15-0.4 m: 38.0" in out
 
 
+def test_root_so_far_reads_a_resumed_segment_with_more_probes(tmp_path):
+    """A run resumed with probes added (--smax raised): the segment's header names the probes,
+    and the rows before it read nan at the added ones (which are still dry there)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+    from root_so_far import root_so_far
+    s, arrive, q = synthetic_ditching_record(tmp_path / "full.dat")
+    lines = (tmp_path / "full.dat").read_text().splitlines(keepends=True)
+    head, rows = lines[:3], lines[3:]
+    n = len(s)
+    keep = [k for k in range(n) if s[k] not in (0.3, 0.35)]    # added at the resume (t = 6 ms), dry then
+    split = len(rows) // 2
+    def cut(r):
+        v = r.split()
+        return " ".join([v[0]] + [v[1 + k] for k in keep] + [v[1 + n + k] for k in keep]) + "\n"
+    head1 = ["# fix rsph/probe probe: synthetic\n",
+             "# probes (s): " + " ".join(f"{s[k]:g}" for k in keep) + "\n",
+             "# time " + " ".join(f"p{k + 1}" for k in range(len(keep))) + " "
+             + " ".join(f"sensor{k + 1}" for k in range(len(keep))) + "\n"]
+    (tmp_path / "probes.dat").write_text("".join(head1 + [cut(r) for r in rows]))
+    (tmp_path / "probes.segment.dat").write_text("".join(head + rows[split:]))
+    r = root_so_far(tmp_path / "probes.dat", alpha=4.0, hold=2e-4)
+    whole = root_so_far(tmp_path / "full.dat", alpha=4.0, hold=2e-4)
+    assert len(r["s"]) == n and r["done"].tolist() == whole["done"].tolist() and r["done"][5:7].all()
+    assert np.allclose(r["tp"][r["done"]], whole["tp"][whole["done"]], rtol=0, atol=0)
+
+
 def test_sensor_width_compares_the_sensor_peaks_with_the_point_values(tmp_path, capsys):
     sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
     from sensor_width import compare, main
