@@ -548,7 +548,7 @@ def plot_resolution(dit, path, plt, variants=()):
     alphas = sorted({c["alpha"] for c in runs if c["alpha"] in REF_DITCH}, reverse=True)
     if not alphas:
         return
-    fig, ax = plt.subplots(3, len(alphas), figsize=(6 * len(alphas), 10), squeeze=False, sharex="col")
+    fig, ax = plt.subplots(3, len(alphas), figsize=(6 * len(alphas), 12.5), squeeze=False, sharex="col")
     for j, alpha in enumerate(alphas):
         for c in one_per_level(c for c in runs if c["alpha"] == alpha):
             x, u, pk, ahead, lead = along_root(c)
@@ -556,18 +556,19 @@ def plot_resolution(dit, path, plt, variants=()):
             lab = f"{c['levels']} levels ({c['dx_min'] * 1e3:.4g} mm)"
             for row, y in ((0, u), (1, pk), (2, lead)):
                 ax[row, j].plot(x, y, "-", color=col, lw=0.8)
-                ax[row, j].plot(x[~ahead], y[~ahead], "o", color=col, label=lab if row == 0 else None)
+                ax[row, j].plot(x[~ahead], y[~ahead], "o", color=col, label=lab if row == 2 else None)
                 ax[row, j].plot(x[ahead], y[ahead], "o", color=col, mfc="none",
-                                label="  wetted front ahead of the peak" if row == 0 and ahead.any() else None)
+                                label="  wetted front ahead of the peak" if row == 2 and ahead.any() else None)
         longer = iter(("C9", "C8", "C1", "C0", "C2", "C3", "C4", "C6"))      # a longer plate: colours of its own
         for c in sorted((c for c in list(dit) + list(variants) if long_variant(c) and c["alpha"] == alpha),
                         key=lambda c: (c["levels"], chord(c), tank(c))):
             x, u, pk, ahead, lead = along_root(c)
-            col = f"C{c['levels'] % 10}" if seed_plate(c) else next(longer, "k")
+            col = (("k" if c.get("c0", 1480.0) != 1480.0 else f"C{c['levels'] % 10}") if seed_plate(c)
+                   else next(longer, "k"))    # a softer water in black, off its level's colour
             lab = f"{c['levels']} levels ({c['dx_min'] * 1e3:.4g} mm), {variant_name(c)}"
             for row, y in ((0, u), (1, pk), (2, lead)):
                 ax[row, j].plot(x, y, "--", color=col, lw=0.8)
-                ax[row, j].plot(x, y, "s", color=col, mfc="none", ms=4, label=lab if row == 0 else None)
+                ax[row, j].plot(x, y, "s", color=col, mfc="none", ms=4, label=lab if row == 2 else None)
         for ref, ls, name in ((REF_DITCH[alpha], "--", "seed SPH"), (POT_DITCH[alpha], ":", "potential flow")):
             ax[0, j].axhline(ref, color="k", ls=ls, lw=0.8, label=f"{name} {ref} m/s")
             cp = (40.0 + ref) ** 2 / (40.0 ** 2 + 1.5 ** 2)
@@ -577,9 +578,13 @@ def plot_resolution(dit, path, plt, variants=()):
         ax[1, j].set_ylabel("C_p of the peak (3.8 mm sensor)")
         ax[2, j].set_ylabel(f"lead of the wetted front [dx_min at {REF_DITCH[alpha]} m/s]")
         ax[2, j].set_xlabel("s / dx_min (wetted length in finest spacings)")
+        # past a regime change the secants scatter (to 60 m/s at 4 deg): the axis keeps the root's range
+        ax[0, j].set_ylim(0.55 * REF_DITCH[alpha], 1.3 * REF_DITCH[alpha])
+        # the references where they are drawn; the series below the column, off the data
+        for row in range(2):
+            ax[row, j].legend(fontsize=7, loc="lower right")
+        ax[2, j].legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14))
         for row in range(3):
-            if row < 2:
-                ax[row, j].legend(fontsize=7)
             ax[row, j].grid(True, alpha=0.3)
     save_figure(fig, path)
 
