@@ -223,6 +223,9 @@ void PairRsph::init_style()
   comm_forward = ngrad + 3;
   comm_reverse = nacc;
   neighbor->add_request(this);
+  // Neighbor::init sets its build count back to 0 at every run: a count kept from the last
+  // run could match again (run 0, then run N) and keep its pair list of the old atom order
+  mix_built = -1;
 }
 
 PairRsph *PairRsph::find(LAMMPS *lmp, const std::string &who)
