@@ -816,6 +816,16 @@ template <int DIM> void PairRsph::interpolate_passive()
     const double *cutsqi = cutsq[itype], *cuti = cut[itype];
     const double *normi = &wnorm[itype * (nt + 1)];
     const double xi[3] = {x[i][0], x[i][1], x[i][2]};
+    // W(|x_j - x_i|) of the type pair; 0 outside its support
+    auto kernel_at = [&](int j) {
+      const int jtype = type[j];
+      double rsq = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        const double d = x[j][a] - xi[a];
+        rsq += d * d;
+      }
+      return rsq < cutsqi[jtype] ? wendland_w_normed(sqrt(rsq), cuti[jtype], normi[jtype]) : 0.0;
+    };
     if (pflag[i] & 1) {
       // passive i: its sums stay in registers through the row (each add in the order of
       // the list, as a scatter to acc[i] would make them)
@@ -823,14 +833,9 @@ template <int DIM> void PairRsph::interpolate_passive()
       for (int c = 0; c < 5; c++) s[c] = acc[i][c];
       for (int k = mixstart[r]; k < mixstart[r + 1]; k++) {
         const int j = mixj[k];
-        const int jtype = type[j];
-        double rsq = 0.0;
-        for (int a = 0; a < DIM; a++) {
-          const double d = x[j][a] - xi[a];
-          rsq += d * d;
-        }
-        if (rsq >= cutsqi[jtype]) continue;
-        const double w = wendland_w_normed(sqrt(rsq), cuti[jtype], normi[jtype]) * vol[j];
+        const double wk = kernel_at(j);
+        if (wk == 0.0) continue;
+        const double w = wk * vol[j];
         s[0] += w;
         s[1] += w * rho[j];
         for (int a = 0; a < DIM; a++) s[2 + a] += w * v[j][a];
@@ -842,14 +847,9 @@ template <int DIM> void PairRsph::interpolate_passive()
       for (int k = mixstart[r]; k < mixstart[r + 1]; k++) {
         const int j = mixj[k];
         if (!newton && j >= nlocal) continue;
-        const int jtype = type[j];
-        double rsq = 0.0;
-        for (int a = 0; a < DIM; a++) {
-          const double d = x[j][a] - xi[a];
-          rsq += d * d;
-        }
-        if (rsq >= cutsqi[jtype]) continue;
-        const double w = wendland_w_normed(sqrt(rsq), cuti[jtype], normi[jtype]) * Vi;
+        const double wk = kernel_at(j);
+        if (wk == 0.0) continue;
+        const double w = wk * Vi;
         double *sj = acc[j];
         sj[0] += w;
         sj[1] += w * rhoi;
