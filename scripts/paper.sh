@@ -128,10 +128,11 @@ run dit10_5_deep_b8_07 examples/ditching/run.py --levels 5 --below 5 --width 26 
 # (30 m x 12 m tank), probes to 5.6 m (896 dx_min): 6236 s (2026-12-18: 76 min on 1 rank beside other
 # runs to 0.1 s, then resumed twice on 2 ranks with --smax 4.8 --tend 0.122 and --smax 5.6 --tend 0.145)
 run dit4_4_chord8_d12_b12_56 examples/ditching/run.py --alpha 4 --levels 4 --chord 8 --below 5 --boxes plate --smax 5.6 --ds 0.2 --depth 12 --width 30 --behind 12 --tend 0.145
-# 4 deg, 7 levels, the seed's set-up, probes every 25 mm to 0.7 m (896 dx_min): 6019 s (2026-12-18: run
-# with --smax 0.5 --tend 0.0135, 3000 steps on 1 rank (802 s), then 2 ranks, 3869 s to 0.5 m; resumed
-# from its step-17 000 file with --smax 0.7 --tend 0.0186, the added probes dry then)
-run dit4_7_plate_07 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --boxes plate --smax 0.7 --ds 0.025 --tend 0.0186
+# 4 deg, 7 levels, the seed's set-up, probes every 25 mm to 0.8 m (P16, 1024 dx_min): 7020 s (2026-12-18: run
+# with --smax 0.5 --tend 0.0135, 3000 steps on 1 rank (802 s), then 2 ranks, 3869 s to 0.5 m; resumed from
+# step 17 000 with --smax 0.7 --tend 0.0186 and from step 24 000 with --smax 0.8 --tend 0.0209, which ends
+# 8 us after the 0.8 m peak: --tend 0.0215 here so that it is passed)
+run dit4_7_plate_08 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --boxes plate --smax 0.8 --ds 0.025 --tend 0.0215
 # the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at
 # step 6200, 26 min on 2 ranks: this --tend ends there)
 run dit4_6_dx04_chord8_d12 examples/ditching/run.py --alpha 4 --levels 6 --dx0 0.4 --chord 8 --below 5 --boxes plate --smax 6.4 --ds 0.2 --depth 12 --tend 0.0386
