@@ -62,7 +62,7 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   walldiv_mirror = 1;
   diss_limited = 0;
   pres = csnd = icsq = lambda = nullptr;
-  kinvR = kcoef = nullptr;
+  kinvR = kcoef = knorm = nullptr;
   acc = grad = gradc = normal = nullptr;
   nearpassive = nullptr;
   mix_built = -1;
@@ -85,6 +85,7 @@ PairRsph::~PairRsph()
     memory->destroy(dx);
     memory->destroy(kinvR);
     memory->destroy(kcoef);
+    memory->destroy(knorm);
   }
   free_peratom();
 }
@@ -112,6 +113,7 @@ void PairRsph::allocate()
   memory->create(dx, n, n, "pair:dx");
   memory->create(kinvR, n, n, "pair:kinvR");
   memory->create(kcoef, n, n, "pair:kcoef");
+  memory->create(knorm, n, n, "pair:knorm");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) setflag[i][j] = 0, dx[i][j] = 0.0;
 }
@@ -255,11 +257,12 @@ double PairRsph::init_one(int i, int j)
     dx[i][j] = MIN(0.5 * (dx[i][i] + dx[j][j]), 2.0 * MIN(dx[i][i], dx[j][j]));
   dx[j][i] = dx[i][j];
   cut[i][j] = cut[j][i] = support * dx[i][j];
-  // Wendland C2 in the pair loops: |F| = kcoef (1 - r kinvR)^3
+  // Wendland C2 in the pair loops: |F| = kcoef (1 - r kinvR)^3, W = wendland_w_normed(r, R, knorm)
   const double R = cut[i][j];
-  const double norm = (domain->dimension == 2) ? 7.0 / (M_PI * R * R) : 21.0 / (2.0 * M_PI * R * R * R);
+  const double norm = (domain->dimension == 2) ? wendland_norm<2>(R) : wendland_norm<3>(R);
   kinvR[i][j] = kinvR[j][i] = 1.0 / R;
   kcoef[i][j] = kcoef[j][i] = 20.0 * norm / (R * R);
+  knorm[i][j] = knorm[j][i] = norm;
   return cut[i][j];
 }
 
@@ -804,17 +807,12 @@ template <int DIM> void PairRsph::interpolate_passive()
       }
     }
   }
-  // the kernel's normalisation per type pair, out of the pair loop
-  const int nt = atom->ntypes;
-  wnorm.resize((size_t) (nt + 1) * (nt + 1));
-  for (int a = 1; a <= nt; a++)
-    for (int b = 1; b <= nt; b++) wnorm[a * (nt + 1) + b] = wendland_norm<DIM>(cut[a][b]);
   const int nrow = (int) mixrow.size();
   for (int r = 0; r < nrow; r++) {
     const int i = mixrow[r];
     const int itype = type[i];
     const double *cutsqi = cutsq[itype], *cuti = cut[itype];
-    const double *normi = &wnorm[itype * (nt + 1)];
+    const double *normi = knorm[itype];
     const double xi[3] = {x[i][0], x[i][1], x[i][2]};
     // W(|x_j - x_i|) of the type pair; 0 outside its support
     auto kernel_at = [&](int j) {

@@ -73,7 +73,7 @@ class PairRsph : public Pair {
   class FixRsphShift *fshift;
   int nmax;
   double *pres, *csnd, *icsq;    // pressure, sound speed, 1/c^2: owned + ghost
-  double **kinvR, **kcoef;       // kernel constants per type pair
+  double **kinvR, **kcoef, **knorm;    // kernel constants per type pair
   double **acc;           // pass-1 sums, reverse-communicated
   double **grad;          // grad rho (d) then grad v (d*d, row a = component of v)
   int nacc, ngrad, commstage;
@@ -88,8 +88,7 @@ class PairRsph : public Pair {
   // in list order. Rebuilt with the list: the flags change only where it is rebuilt
   // (fix rsph/apr refines in pre_exchange)
   std::vector<int> mixrow, mixstart, mixj;
-  std::vector<double> wnorm;    // the kernel's normalisation per type pair
-  bigint mix_built;    // neighbor->ncalls when mixi/mixj were made
+  bigint mix_built;    // neighbor->ncalls when the list was made (-1: make it at the next call)
 
   void allocate();
   void grow();
