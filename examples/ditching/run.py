@@ -52,6 +52,8 @@ def main(argv=None):
     ap.add_argument("--zwidth", type=float, default=3.0, help="3D: tank extent across the motion (m)")
     ap.add_argument("--nest", type=float, default=3.0,
                     help="box l-1 exceeds box l by this many level-(l-1) kernel radii (>= 2.5)")
+    ap.add_argument("--nest-at", default="",
+                    help="L:N[,L:N...]: box L exceeds box L+1 by N level-L kernel radii instead of --nest")
     ap.add_argument("--margin", type=float, default=3.0,
                     help="the finest box exceeds the plate by this many finest kernel radii")
     ap.add_argument("--below", type=float, default=0.0,
@@ -105,6 +107,15 @@ def main(argv=None):
     dx = a.dx0 / 2 ** a.levels
     if not 0.0 < a.behind < a.width - a.chord * np.cos(np.radians(a.alpha)):
         ap.error(f"--behind {a.behind} must leave the plate inside the tank (0 < behind < width - chord)")
+    nest_at = {}
+    for item in filter(None, a.nest_at.split(",")):
+        try:
+            l, n = item.split(":")
+            nest_at[int(l)] = float(n)
+        except ValueError:
+            ap.error(f"--nest-at {a.nest_at!r}: give L:N pairs, as 3:10 or 2:6,3:10")
+        if not 1 <= int(l) < a.levels or float(n) < 2.5:
+            ap.error(f"--nest-at {item}: the level must be in 1..{a.levels - 1} and N >= 2.5")
     if not 0.0 < a.ds <= a.smax:
         ap.error(f"--ds {a.ds} must be in (0, smax = {a.smax}]")
     row = [round(s, 4) for s in np.arange(a.ds, a.smax + 1e-9, a.ds)]
@@ -128,7 +139,7 @@ def main(argv=None):
                     probes_w=[w for w in wrows for _ in pos], sensor=a.sensor, t_end=t_end,
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
-                    box_nest=a.nest, box_margin=a.margin, box_below=a.below, box_frame=a.boxes, shift_uref=a.uref,
+                    box_nest=a.nest, box_nest_at=nest_at, box_margin=a.margin, box_below=a.below, box_frame=a.boxes, shift_uref=a.uref,
                     limiter=a.limiter, separation=a.separation, walldiv=a.walldiv, wallstate=a.wallstate if a.wallstate != "particle" else "", dissipation=a.dissipation, cfl=a.cfl, skin=a.skin,
                     restart_every=a.restart_every, resume=resume,
                     snapshots=a.snapshots if a.dim == 2 else 0)
@@ -245,7 +256,7 @@ def main(argv=None):
                    cp_pred=cp_pred, s_last=pos[last], U_P_wet=up_wet, U_P_wet_sd=sd_wet, wet_times=tw.tolist(),
                    local_speeds=local, regimes=regimes, named_cp=named, wall=wall, active=nact, passive=npas,
                    nprocs=nprocs, probes=pos, peak_times=tp.tolist(),
-                   box=dict(margin=a.margin, below=a.below, nest=a.nest, frame=a.boxes), tank=dict(width=a.width, depth=a.depth, behind=a.behind),
+                   box=dict(margin=a.margin, below=a.below, nest=a.nest, nest_at=nest_at, frame=a.boxes), tank=dict(width=a.width, depth=a.depth, behind=a.behind),
                    separation=a.separation,
                    walldiv=a.walldiv, wallstate=a.wallstate, cfl=a.cfl, skin=sc.skin, limiter=a.limiter or "minmod", dissipation=a.dissipation or "acoustic", shift_uref=sc.shift_speed,
                    peaks=pk.tolist(), sensor=a.sensor, point=point, **{k: v for k, v in r.items() if k != "apr"})

@@ -236,6 +236,8 @@ class PlateScene:
     #                                 finest spacing, the tank is filled at dx * 2**levels
     box_margin: float = 3.0         # finest box: plate bounding box + this many finest kernel radii
     box_nest: float = 3.0           # box l-1 exceeds box l by this many level-(l-1) kernel radii
+    box_nest_at: dict = field(default_factory=dict)   # {level: nest} for single boxes (the far
+    #                                 field of a long wetted length), box_nest for the rest
     box_below: float = 0.0          # every box reaches this many more finest kernel radii below
     #                                 the plate (the flow under the wetted face, ditching)
     box_frame: str = "axes"         # 'axes': boxes along x and y around the plate's bounding box;
@@ -282,7 +284,7 @@ class PlateScene:
         below[1] = self.box_below * R(self.levels)
         for l in range(self.levels, 0, -1):
             out.append((l, lo - m - below, hi + m))
-            m += self.box_nest * R(l - 1)
+            m += self.box_nest_at.get(l - 1, self.box_nest) * R(l - 1)
         return sorted(out)
 
     def initial_state_commands(self):

@@ -125,6 +125,18 @@ def test_plate_boxes_nest_and_deepen_below():
         assert (lo < lo_in).all() and (hi > hi_in).all()
 
 
+def test_plate_boxes_widen_one_level_with_nest_at():
+    from riemannsph.scenes import PlateScene
+    kw = dict(L=1.0, alpha=4.0, dx=0.00625, levels=4, width=20.0, edge_x=-8.0, box_below=5.0)
+    base = {l: (lo, hi) for l, lo, hi in PlateScene(**kw).boxes()}
+    wide = {l: (lo, hi) for l, lo, hi in PlateScene(box_nest_at={2: 10.0}, **kw).boxes()}
+    R2 = 4 * 0.00625 * 4                           # kernel radius of level 2 (spacing 4 dx)
+    for l in (3, 4):                               # the finer boxes do not move
+        assert np.allclose(wide[l][0], base[l][0]) and np.allclose(wide[l][1], base[l][1])
+    for l in (1, 2):                               # box 2 and all it holds out grow by 7 R2
+        assert np.allclose(wide[l][0], base[l][0] - 7 * R2) and np.allclose(wide[l][1], base[l][1] + 7 * R2)
+
+
 def test_plate_boxes_lie_along_the_face():
     from riemannsph.scenes import PlateScene
     kw = dict(L=1.0, alpha=4.0, dx=0.00625, levels=4, width=20.0, edge_x=-8.0, box_below=5.0)
