@@ -229,12 +229,18 @@ def setup_name(c):
     return ", ".join(plate_words(c) + [layout_name(c), sep, f"walldiv {walldiv(c)}"] + scheme_changes(c))
 
 
+def nest_at(c):
+    """run.py's --nest-at: {level: nest} of single boxes wider than --nest (runs before it record none)"""
+    return {int(l): n for l, n in c.get("box", {}).get("nest_at", {}).items()}
+
+
 def layout_name(c):
     """the refinement boxes of a run, in words"""
     m, b, n, f = layout(c)
-    if (m, b, n, f) == DEFAULT_LAYOUT:
+    if (m, b, n, f) == DEFAULT_LAYOUT and not nest_at(c):
         return "default boxes"
-    return f"margin {m:g} R, {m + b:g} R below, nest {n:g}" + (", along the plate" if f == "plate" else "")
+    return (f"margin {m:g} R, {m + b:g} R below, nest {n:g}" + (", along the plate" if f == "plate" else "")
+            + "".join(f", box {l} nest {w:g}" for l, w in sorted(nest_at(c).items())))
 
 
 def load(outd):
@@ -529,8 +535,10 @@ def long_variant(c):
     by its chord and tank (a longer plate, to reach far in dx_min at a coarse level): drawn dashed
     beside the series in the resolution plot, where the far probes are"""
     far = c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 or not seed_plate(c)
+    # a box widened by --nest-at is a test of the far levels, not a variant to draw (its root is
+    # the plate-box run's: README, "the 8 m proxy ran faster")
     return (seed_setup_deep(c) and changed_settings(c) in ([], ["c0"]) and not current_scheme(c)
-            and far and "peaks" in c)
+            and far and "peaks" in c and not nest_at(c))
 
 
 def variant_name(c):

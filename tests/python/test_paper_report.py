@@ -204,3 +204,13 @@ def test_long_runs_with_plate_boxes_or_a_softer_water_are_the_dashed_variants():
     assert not paper_report.long_variant(c)
     c.update(limiter="minmod", s_last=0.5)         # 320 dx_min: too short to add far probes
     assert not paper_report.long_variant(c)
+
+
+def test_a_run_with_one_box_widened_is_named_and_not_drawn_as_a_variant():
+    c = ditching_case()
+    c.update(box=dict(margin=3.0, below=5.0, nest=3.0, frame="plate"), separation=1e5, walldiv="mirror",
+             s_last=0.8, peaks=[1e6] * 6)
+    assert paper_report.long_variant(c)
+    c["box"]["nest_at"] = {"3": 10.0}              # as summary.json writes it (json keys are strings)
+    assert not paper_report.long_variant(c)
+    assert paper_report.layout_name(c) == "margin 3 R, 8 R below, nest 3, along the plate, box 3 nest 10"
