@@ -134,7 +134,7 @@ run dit4_4_chord8_d12_b12_56 examples/ditching/run.py --alpha 4 --levels 4 --cho
 # 8 us after the 0.8 m peak: --tend 0.0215 here so that it is passed)
 run dit4_7_plate_08 examples/ditching/run.py --alpha 4 --levels 7 --below 5 --boxes plate --smax 0.8 --ds 0.025 --tend 0.0215
 # what made the 8 m proxy faster past 384 dx_min (2026-12-18): the far levels at 16 dx_min to 840 dx_min
-# under the plate (55 min on 2 ranks), and the proxy's tank scaled to the 1 m plate (TANK_MIN min on 2 ranks)
+# under the plate (55 min on 2 ranks), and the proxy's tank scaled to the 1 m plate (63 min on 2 ranks)
 run dit4_7_far examples/ditching/run.py --alpha 4 --levels 7 --below 5 --boxes plate --nest-at 3:10 --smax 0.5 --ds 0.025 --tend 0.0103
 run dit4_7_tank examples/ditching/run.py --alpha 4 --levels 7 --below 5 --boxes plate --depth 1.5 --width 3.75 --behind 1.5 --smax 0.5 --ds 0.025 --tend 0.0135
 # the same with the 6-level layout scaled by 4 (coarser far water), to 1.6 m (256 dx_min; stopped by hand at

@@ -422,9 +422,14 @@ def plot_tanks(runs, path, plt):
         a.set_xlabel("s from the trailing edge [m]")
         a.grid(True, alpha=0.3)
     fig.suptitle("2D ditching: the tank, and refinement against a uniform run at the same dx_min", fontsize=10)
-    fig.tight_layout(rect=(0, 0.22, 1, 1))
-    fig.legend(*ax[0].get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=7)   # below: the data stay visible
-    fig.savefig(path, dpi=110)
+    # the legend below, off the data: the figure grows by its rows, and the long labels are kept whole
+    handles, labels = ax[0].get_legend_handles_labels()
+    rows = (len(labels) + 1) // 2
+    height = 4.8 + 0.16 * rows
+    fig.set_size_inches(12, height)
+    fig.tight_layout(rect=(0, (0.16 * rows + 0.3) / height, 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=7)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     print(f"plot: {path}")
 
 
