@@ -159,15 +159,17 @@ def plot_vertical(ax, runs, label, fontsize):
         ax.annotate(f"{c['dx']*1e3:.3g} mm", (cost(c), e), fontsize=fontsize)
 
 
-DEFAULT_LAYOUT = (3.0, 0.0, 3.0, "axes")  # run.py's --margin, --below, --nest, --boxes (older runs record none)
-DEEP_LAYOUT = (3.0, 5.0, 3.0, "axes")     # --below 5: the boxes 8 R deep under the plate (the series since 2026-12-13)
+# run.py's --margin, --below, --nest, --boxes and --nest-at (as sorted (level, nest) pairs; older runs record none)
+DEFAULT_LAYOUT = (3.0, 0.0, 3.0, "axes", ())
+DEEP_LAYOUT = (3.0, 5.0, 3.0, "axes", ())     # --below 5: the boxes 8 R deep under the plate (the series since 2026-12-13)
 
 
 def layout(c):
-    """the refinement boxes of a ditching run: (margin, below, nest) in kernel radii, and their
-    frame ('axes', or 'plate': along the face)"""
+    """the refinement boxes of a ditching run: (margin, below, nest) in kernel radii, their
+    frame ('axes', or 'plate': along the face) and the boxes --nest-at widened"""
     b = c.get("box", {})
-    return tuple(b.get(k, d) for k, d in zip(("margin", "below", "nest", "frame"), DEFAULT_LAYOUT))
+    return (tuple(b.get(k, d) for k, d in zip(("margin", "below", "nest", "frame"), DEFAULT_LAYOUT))
+            + (tuple(sorted(nest_at(c).items())),))
 
 
 def chord(c):
@@ -236,11 +238,11 @@ def nest_at(c):
 
 def layout_name(c):
     """the refinement boxes of a run, in words"""
-    m, b, n, f = layout(c)
-    if (m, b, n, f) == DEFAULT_LAYOUT and not nest_at(c):
+    m, b, n, f, wide = layout(c)
+    if layout(c) == DEFAULT_LAYOUT:
         return "default boxes"
     return (f"margin {m:g} R, {m + b:g} R below, nest {n:g}" + (", along the plate" if f == "plate" else "")
-            + "".join(f", box {l} nest {w:g}" for l, w in sorted(nest_at(c).items())))
+            + "".join(f", box {l} nest {w:g}" for l, w in wide))
 
 
 def load(outd):
@@ -463,9 +465,10 @@ def one_per_level(runs):
 
 def seed_setup_deep(c):
     """a 2D ditching run at dx0 = 100 mm with walldiv mirror, separation and the boxes 8 R deep
-    under the plate (along the axes or along the plate)"""
+    under the plate (along the axes or along the plate), none widened by --nest-at"""
+    lay = layout(c)
     return (c.get("dim", 2) == 2 and abs(dx0(c) - 0.1) < 1e-9 and walldiv(c) == "mirror"
-            and separation(c) >= 0 and layout(c)[:3] == DEEP_LAYOUT[:3])
+            and separation(c) >= 0 and lay[:3] + lay[4:] == DEEP_LAYOUT[:3] + DEEP_LAYOUT[4:])
 
 
 def current_scheme(c):
@@ -540,10 +543,8 @@ def long_variant(c):
     by its chord and tank (a longer plate, to reach far in dx_min at a coarse level): drawn dashed
     beside the series in the resolution plot, where the far probes are"""
     far = c.get("s_last", 0.0) >= 500 * c["dx_min"] - 1e-9 or not seed_plate(c)
-    # a box widened by --nest-at is a test of the far levels, not a variant to draw (its root is
-    # the plate-box run's: README, "the 8 m proxy ran faster")
     return (seed_setup_deep(c) and changed_settings(c) in ([], ["c0"]) and not current_scheme(c)
-            and far and "peaks" in c and not nest_at(c))
+            and far and "peaks" in c)
 
 
 def variant_name(c):

@@ -111,11 +111,12 @@ def main(argv=None):
     for item in filter(None, a.nest_at.split(",")):
         try:
             l, n = item.split(":")
-            nest_at[int(l)] = float(n)
+            l, n = int(l), float(n)
         except ValueError:
             ap.error(f"--nest-at {a.nest_at!r}: give L:N pairs, as 3:10 or 2:6,3:10")
-        if not 1 <= int(l) < a.levels or float(n) < 2.5:
+        if not 1 <= l < a.levels or n < 2.5:
             ap.error(f"--nest-at {item}: the level must be in 1..{a.levels - 1} and N >= 2.5")
+        nest_at[l] = n
     if not 0.0 < a.ds <= a.smax:
         ap.error(f"--ds {a.ds} must be in (0, smax = {a.smax}]")
     row = [round(s, 4) for s in np.arange(a.ds, a.smax + 1e-9, a.ds)]
