@@ -83,11 +83,11 @@ fi
 [ -f "$LAMMPS_BUILD_DIR/liblammps.so" ] || { echo "no liblammps.so in $LAMMPS_BUILD_DIR" >&2; exit 1; }
 
 # --- 4. Python environment ---------------------------------------------------------
-if [ ! -x "$RSPH_VENV/bin/python" ] || ! "$RSPH_VENV/bin/python" -c 'import numpy, mpi4py, MDAnalysis, matplotlib, pytest, lammps' 2>/dev/null; then
+if [ ! -x "$RSPH_VENV/bin/python" ] || ! "$RSPH_VENV/bin/python" -c 'import numpy, scipy, mpi4py, MDAnalysis, matplotlib, pytest, tqdm, trimesh, rtree, lammps' 2>/dev/null; then
   log "making the Python environment in $RSPH_VENV"
   python3 -m venv "$RSPH_VENV"
   "$RSPH_VENV/bin/pip" install -q --upgrade pip
-  "$RSPH_VENV/bin/pip" install -q numpy mpi4py MDAnalysis matplotlib pytest
+  "$RSPH_VENV/bin/pip" install -q numpy scipy mpi4py MDAnalysis matplotlib pytest tqdm trimesh rtree
   pysrc="$RSPH_CACHE/pylammps-src"; rm -rf "$pysrc"; cp -r "$LAMMPS_SOURCE_DIR/python" "$pysrc"
   LAMMPS_VERSION_FILE="$LAMMPS_SOURCE_DIR/src/version.h" "$RSPH_VENV/bin/pip" install -q "$pysrc"
 fi

@@ -37,7 +37,7 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "out" / "apr_hydrostatic"))
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
-    out = Path(a.out)
+    out = Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     log = out / "log.lammps"

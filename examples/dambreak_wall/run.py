@@ -299,7 +299,7 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "out" / "dambreak_wall"))
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
-    out = Path(a.out)
+    out = Path(a.out).resolve()
     exp = experiment()
     runs = []
     for hdx in a.hdx:

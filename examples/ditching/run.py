@@ -101,7 +101,7 @@ def main(argv=None):
     ap.add_argument("--out", default=None)
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
-    out = Path(a.out or ROOT / "out" / f"ditching{'3d' if a.dim == 3 else ''}_{a.alpha:g}deg_{a.levels}lev")
+    out = Path(a.out or ROOT / "out" / f"ditching{'3d' if a.dim == 3 else ''}_{a.alpha:g}deg_{a.levels}lev").resolve()
     if a.dx0 is None:
         a.dx0 = 0.1 if a.dim == 2 else 0.4     # the seed: 2D 100 mm, 3D 400 mm coarsest
     dx = a.dx0 / 2 ** a.levels

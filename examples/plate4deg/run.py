@@ -48,7 +48,7 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "out" / "plate4deg"))
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
     a = ap.parse_args(argv)
-    out = Path(a.out)
+    out = Path(a.out).resolve()
     pos = [P12] + [round(s, 4) for s in np.arange(0.04, 0.62, 0.04)]
     comm = mpi_world()
     root = comm is None or comm.rank == 0

@@ -41,9 +41,14 @@ def open_lammps(comm=None, screen=False, log=None, plugin=None):
     return lmp
 
 
-def run_input(path, variables=None, comm=None, screen=False, log=None, pre=()):
+def run_input(path, variables=None, comm=None, screen=False, log=None, pre=(), cwd=None):
     """Run a LAMMPS input file with index variables set; 'pre' commands run first
-    (e.g. 'newton off'). The input's own 'plugin load' is skipped."""
+    (e.g. 'newton off'). The input's own 'plugin load' is skipped.
+
+    The input runs in 'cwd', by default its own folder (as 'cd folder; lmp -in file' would), so
+    that the files it names relative to itself are found: relative paths in 'variables' (an
+    output folder) are then relative to that folder too. Pass absolute paths, or cwd=".", to
+    write elsewhere."""
     lmp = open_lammps(comm=comm, screen=screen, log=log)
     for c in pre:
         lmp.command(c)
@@ -54,7 +59,7 @@ def run_input(path, variables=None, comm=None, screen=False, log=None, pre=()):
     path = Path(path).resolve()    # before the chdir: a relative path is relative to the caller
     cwd = os.getcwd()
     try:
-        os.chdir(path.parent)
+        os.chdir(Path(cwd).resolve() if cwd is not None else path.parent)
         lmp.file(str(path))
     finally:
         os.chdir(cwd)

@@ -46,3 +46,60 @@ def stiffened_pressure(rho, rho0, c0, gamma=7.0):
     """pair rsph's EOS with no background pressure (fix rsph/integrate 'eos T rho0 c0 7 0'):
     rho0 c0^2 / gamma ((rho / rho0)^gamma - 1); works on numpy arrays."""
     return rho0 * c0 ** 2 / gamma * ((rho / rho0) ** gamma - 1.0)
+
+
+# --- symmetric wedge at constant speed V, deadrise beta (physics.md 4.1; examples/wedge) ---------
+
+def wagner_gamma(beta_deg):
+    """Wagner's wetting speed over the entry speed, c'/V = pi / (2 tan beta)."""
+    return 0.5 * math.pi / math.tan(math.radians(beta_deg))
+
+
+def wagner_half_width(V, t, beta_deg):
+    """Wagner's wetted half-width c(t) = (pi/2) V t / tan beta (horizontal, from the keel)."""
+    return wagner_gamma(beta_deg) * V * t
+
+
+def wagner_cp(x, c, beta_deg):
+    """Wagner's outer pressure coefficient 2p/(rho V^2) at |x| < c (physics.md 4.1):
+    (pi / tan beta) / sqrt(1 - x^2/c^2) - (x^2/c^2) / (1 - x^2/c^2)."""
+    import numpy as np
+    q2 = (np.asarray(x, dtype=float) / c) ** 2
+    return 2.0 * wagner_gamma(beta_deg) / np.sqrt(1.0 - q2) - q2 / (1.0 - q2)
+
+
+def wagner_wedge_force(rho, V, t, beta_deg):
+    """Wagner's vertical force per unit length on the whole wedge, rho pi c c' V."""
+    g = wagner_gamma(beta_deg)
+    return rho * math.pi * g * g * V ** 3 * t
+
+
+def mlm_wedge_cp(x, c, beta_deg):
+    """Modified Logvinovich model (Korobkin 2004, Eur. J. Appl. Math. 15) for a wedge at constant
+    speed: Bernoulli's equation on the body surface with the body-surface potential
+    phi = -V (sqrt(c^2 - x^2) + f(x) - h) (Wagner's flat-plate potential continued to the body by
+    its first Taylor term), which gives
+        2p/(rho V^2) = 2 gamma / sqrt(1 - x^2/c^2) - (x^2/c^2) / ((1 - x^2/c^2)(1 + tan^2 beta)) - 1
+    with gamma = c'/V = pi/(2 tan beta); negative values (near c) are cut to 0."""
+    import numpy as np
+    s = 1.0 + math.tan(math.radians(beta_deg)) ** 2
+    q2 = (np.asarray(x, dtype=float) / c) ** 2
+    cp = 2.0 * wagner_gamma(beta_deg) / np.sqrt(1.0 - q2) - q2 / ((1.0 - q2) * s) - 1.0
+    return np.maximum(cp, 0.0)
+
+
+def mlm_wedge_force(rho, V, t, beta_deg):
+    """Vertical force per unit length on the whole wedge from mlm_wedge_cp, integrated in closed form
+    over |x| < q* c where the pressure falls to 0:
+        F = rho V^2 c * 2 [gamma asin q* - (atanh q* - q*) / (2 (1 + tan^2 beta)) - q*/2]."""
+    from scipy.optimize import brentq
+    g = wagner_gamma(beta_deg)
+    s = 1.0 + math.tan(math.radians(beta_deg)) ** 2
+    q = brentq(lambda q: g / math.sqrt(1 - q * q) - 0.5 * q * q / ((1 - q * q) * s) - 0.5, 0.0, 1 - 1e-15)
+    c = g * V * t
+    return rho * V * V * c * 2.0 * (g * math.asin(q) - (math.atanh(q) - q) / (2.0 * s) - 0.5 * q)
+
+
+def wedge_chine_time(V, half_breadth, beta_deg):
+    """Wagner's time at which the wetted half-width reaches the chine (half_breadth)."""
+    return half_breadth / (wagner_gamma(beta_deg) * V)

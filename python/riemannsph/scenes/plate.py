@@ -1,199 +1,18 @@
-"""Scene builder for plate water-entry runs: writes and runs the LAMMPS input of a
-plate scene from its physical parameters, with only the fixes the scene needs.
+"""PlateScene: a flat plate entering water (vertical entry or oblique ditching), 2D or 3D, with
+refinement riding on the plate (fix rsph/apr), probes along its face, restart and resume.
 
     from riemannsph.scenes import PlateScene
     sc = PlateScene(alpha=4.0, U=6.0, c0=600.0, dx=0.005, probes=[0.236])
     result = sc.run()          # serial, or under mpirun with comm=MPI.COMM_WORLD
 """
 import math
-import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .runner import open_lammps
-
-
-def _probe_rows(path):
-    """(header lines, data lines) of a probe file; [] and [] if it does not exist"""
-    if not path.is_file():
-        return [], []
-    lines = path.read_text().splitlines(keepends=True)
-    return [x for x in lines if x.startswith("#")], [x for x in lines if x.strip() and not x.startswith("#")]
-
-
-def wall_at_step(out, step):
-    """Run time (s) of the earlier run(s) at a restart step, from wall.dat (written with the
-    restart files); 0 when it was not recorded."""
-    path = Path(out) / "wall.dat"
-    if not path.is_file():
-        return 0.0
-    found = 0.0
-    for line in path.read_text().splitlines():
-        f = line.split()
-        if len(f) == 2 and not line.startswith("#") and int(float(f[0])) == step:
-            found = float(f[1])     # the last record of that step: the run the restart came from
-    return found
-
-
-def restart_step(path):
-    """The timestep a LAMMPS restart file was written at, read from its header (the magic
-    string, the endian and revision ints, then flag/value pairs: VERSION and UNITS are
-    strings, NTIMESTEP a bigint, the others before it ints; lmprestart.h)."""
-    VERSION, UNITS, NTIMESTEP = 0, 4, 5
-    with open(path, "rb") as f:
-        magic = f.read(16)
-        if magic != b"LammpS RestartT\0":
-            raise ValueError(f"{path} is not a LAMMPS restart file")
-        endian, _revision = struct.unpack("<ii", f.read(8))
-        if endian != 1:
-            raise ValueError(f"{path}: restart file of the other byte order")
-        for _ in range(16):
-            (flag,) = struct.unpack("<i", f.read(4))
-            if flag == NTIMESTEP:
-                return struct.unpack("<q", f.read(8))[0]
-            if flag in (VERSION, UNITS):
-                (n,) = struct.unpack("<i", f.read(4))
-                f.seek(n, 1)
-            else:
-                f.read(4)
-    raise ValueError(f"{path}: no timestep in the restart header")
-
-
-def newest_restart(out):
-    """The later of a run's two alternating restart files (restart.a, restart.b) by the step
-    written in them: copying a run directory changes the files' times, not their steps."""
-    files = [p for p in (Path(out) / "restart.a", Path(out) / "restart.b") if p.is_file()]
-    if not files:
-        raise FileNotFoundError(f"{out}: no restart.a or restart.b (run with --restart-every N)")
-    return max(files, key=restart_step)
-
-
-def _probe_layout(head):
-    """(probe names, number of column blocks) from a probe file's header: the '# probes (s...):'
-    line names the probes, the '# time ...' line has one block (p, sensor, filtered) per probe"""
-    names = next((x.split(":", 1)[1].split() for x in head if x.startswith("# probes")), None)
-    cols = next((x.split()[2:] for x in head if x.startswith("# time")), None)
-    if not names or cols is None or len(cols) % len(names):
-        return None, None
-    return names, len(cols) // len(names)
-
-
-def widen_probe_rows(head, rows, new_head):
-    """The rows of a record made with head's probes, in the columns of new_head (a run resumed
-    with more probes: --smax or --ds changed): a probe of new_head that head did not have reads
-    nan before the resume. Raises ValueError where new_head drops a probe or changes the blocks."""
-    old, nb = _probe_layout(head)
-    new, nb2 = _probe_layout(new_head)
-    if old == new:
-        return rows
-    if old is None or new is None or nb != nb2 or not set(old) <= set(new):
-        raise ValueError(f"a resumed run must keep the probes it had and their outputs: had "
-                         f"{old} x {nb} columns, now {new} x {nb2}")
-    where = [old.index(x) if x in old else None for x in new]
-    out = []
-    for r in rows:
-        v = r.split()
-        if len(v) != 1 + nb * len(old):
-            raise ValueError(f"a probe row of {len(v)} columns where {1 + nb * len(old)} were expected: {r[:80]}")
-        w = [v[0]] + [v[1 + b * len(old) + k] if k is not None else "nan" for b in range(nb) for k in where]
-        out.append(" ".join(w) + "\n")
-    return out
-
-
-def _record_rows(out):
-    """(header, rows) of a run's probe record: probes.dat, with the rows of a resumed segment
-    (probes.segment.dat, while that run goes on) replacing its rows from the segment's first time.
-    A segment with more probes (a run resumed with --smax or --ds changed) gives its header, and
-    the earlier rows read nan at the probes they did not have."""
-    head, rows = _probe_rows(Path(out) / "probes.dat")
-    head2, rows2 = _probe_rows(Path(out) / "probes.segment.dat")
-    if rows2:
-        t_first = float(rows2[0].split()[0])
-        rows = [x for x in rows if float(x.split()[0]) < t_first]
-        if head and head2:
-            rows = widen_probe_rows(head, rows, head2)
-        rows += rows2
-        head = head2 or head
-    return head, rows
-
-
-def record_probe_names(out):
-    """The probe names (positions along the plate, as text) of a run's probe record: those of
-    the resumed segment still going where it has more (run.py --smax or --ds changed)"""
-    names, _ = _probe_layout(_record_rows(out)[0])
-    return names
-
-
-def read_probe_record(out):
-    """(t, P[n_t, n_columns]) of a run's whole probe record, also while a resumed run is still
-    writing its segment (the files are left as they are)"""
-    head, rows = _record_rows(out)
-    if not rows:
-        raise FileNotFoundError(f"{out}: no probe rows in probes.dat or probes.segment.dat")
-    data = np.loadtxt(rows, ndmin=2)
-    return data[:, 0], data[:, 1:]
-
-
-def fold_probe_segment(out, t_cut=None):
-    """Keep one probe record across resumed runs: the rows of a resumed segment
-    (probes.segment.dat) replace those of probes.dat from the segment's first time on;
-    with t_cut (the time of the restart about to be read), rows after it are dropped,
-    as the run is about to compute them again."""
-    out = Path(out)
-    main, seg = out / "probes.dat", out / "probes.segment.dat"
-    head, rows = _record_rows(out)
-    if t_cut is not None:
-        rows = [x for x in rows if float(x.split()[0]) <= t_cut * (1 + 1e-9)]
-    if head or rows:
-        tmp = main.with_suffix(".tmp")
-        tmp.write_text("".join(head + rows))
-        tmp.replace(main)
-    seg.unlink(missing_ok=True)
-
-
-def piston_tube_commands(dx=0.01, rows=10, length=1.0, gap=0.0, far_wall=True, pair=""):
-    """Set-up of a 2D tube of still water along x, periodic across (rows particles), 'length' long,
-    with a 4-row wall (type 2, group piston) at x < 0 and, with far_wall, another at the far end.
-    The water's first row sits dx/2 + gap dx from the piston's face (gap 0: in contact). The fixes
-    (a piston speed, the EOS) are piston_tube_fixes."""
-    n = round(length / dx)
-    far = f"region right block {n} {n + 4} 0 {rows} -0.5 0.5\ncreate_atoms 2 region right\n" if far_wall else ""
-    return f"""
-units si
-dimension 2
-boundary f p p
-atom_style rsph
-atom_modify map array
-lattice sq {dx} origin 0.5 0.5 0
-region box block -6 {n + 6} 0 {rows} -0.5 0.5
-create_box 2 box
-region water block 0 {n} 0 {rows} -0.5 0.5
-region left block -4 0 0 {rows} -0.5 0.5
-create_atoms 1 region water
-create_atoms 2 region left
-{far}group water type 1
-group piston region left
-{f"displace_atoms water move {gap * dx} 0 0 units box" if gap else ""}
-set group all sph/rho 1000
-set group all volume {dx*dx}
-pair_style rsph {pair}
-pair_coeff * * {dx}
-neighbor {0.3*dx} bin
-neigh_modify exclude type 2 2
-"""
-
-
-def piston_tube_fixes(U, dx=0.01, c0=20.0):
-    """The piston moving at U (fix move, so a fixed time step), the EOS, compute st (rsph/atom)"""
-    return f"""
-timestep {0.3*4*dx/c0}
-fix int all rsph/integrate eos 1 1000 {c0} 7 0 wall 2 dt fixed   # fix move forbids dt changes
-fix mv piston move linear {U} 0 0 units box
-compute st water rsph/atom
-run 0
-"""
+from ..runner import open_lammps
+from .record import fold_probe_segment, wall_at_step
 
 
 @dataclass
@@ -248,6 +67,15 @@ class PlateScene:
     resume: str = ""                # continue from this restart file of an earlier run in 'out'
     balance: int = 0                # rebalance the ranks (fix balance rcb) every this many steps
     #                                 and at the start, as the refinement moves (0: never)
+    x_left: float = None            # the tank's left wall face (None: -width/2); a wall at the
+    #                                 plate's left edge is a symmetry plane (half a wedge)
+    force_every: int = 0            # write time and fix rsph/body's force to force.dat every N steps
+    progress: bool = True           # a progress bar (simulated time, steps/s, time left) on rank 0
+
+    @property
+    def tank_x(self):
+        """x of the tank's left and right wall faces"""
+        return (-self.width / 2 if self.x_left is None else self.x_left), self.width / 2
 
     @property
     def dx0(self):
@@ -335,7 +163,7 @@ class PlateScene:
     def commands(self):
         dx, nw = self.dx0, self.layers
         W, D = self.width, self.depth
-        xl, xr = -W / 2, W / 2
+        xl, xr = self.tank_x
         m = (nw + 1) * dx
         top = 0.5 * dx + self.L * math.sin(math.radians(self.alpha)) + 2 * nw * dx
         if self.dim == 2:
@@ -392,6 +220,12 @@ create_atoms 2 region walls
                   f"neigh_modify one {nmax} page {20 * nmax}"]
         return "\n".join(lines)
 
+    def probe_commands(self, edge, t, n_fluid, probes, opt, pfile):
+        """fix rsph/probe along the wetted face (from its edge along t, normal n_fluid)"""
+        return (f"fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 "
+                f"normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}"
+                f"{f' width {self.span}' if self.dim == 3 else ''} probes {len(self.probes)} {probes}{opt} file {pfile}")
+
     def pmax_commands(self, out):
         """Per-step record of the largest fluid pressure and the fluid mass (stress suite only:
         it costs a reduction every step)."""
@@ -405,9 +239,10 @@ create_atoms 2 region walls
         pts = self.plate_particles()[0]
         if self.dim == 3 and self.span > self.length:
             raise ValueError(f"the plate span {self.span} m is wider than the tank ({self.length} m in z)")
-        if pts[:, 0].min() < -self.width / 2 or pts[:, 0].max() > self.width / 2:
+        xl, xr = self.tank_x
+        if pts[:, 0].min() < xl - 0.5 * self.dx or pts[:, 0].max() > xr:
             raise ValueError(f"the plate spans x = [{pts[:, 0].min():.4g}, {pts[:, 0].max():.4g}] m, "
-                             f"outside the tank [{-self.width / 2:.4g}, {self.width / 2:.4g}] m: "
+                             f"outside the tank [{xl:.4g}, {xr:.4g}] m: "
                              "move edge_x or widen the tank")
         if self.dx <= 0 or self.L <= 0 or not 0 <= self.alpha < 90:
             raise ValueError("need dx > 0, L > 0 and 0 <= alpha < 90 degrees")
@@ -472,7 +307,7 @@ fix int all rsph/integrate {" ".join(f"eos {t} {self.rho0} {self.c0} 7 0" for t 
 fix body plate rsph/body vel {self.Uh} {-self.U} 0
 {self.apr_commands()}
 {f"fix bal all balance {int(self.balance)} 1.05 rcb weight neigh 1.0" if self.balance else ""}
-fix probe all rsph/probe body body edge {edge[0]} {edge[1]} 0 tangent {t[0]} {t[1]} 0 normal {n_fluid[0]} {n_fluid[1]} 0 length {self.L}{f" width {self.span}" if self.dim == 3 else ""} probes {len(self.probes)} {probes}{opt} file {pfile}
+{self.probe_commands(edge, t, n_fluid, probes, opt, pfile)}
 compute st water rsph/atom
 {self.pmax_commands(out)}
 variable tnow equal time
@@ -493,7 +328,12 @@ fix stop all halt 1 v_tnow >= {self.end_time()} error continue
             every = max(1, int(self.end_time() / dt / self.snapshots))
             cols = "id type x y z c_st[1]" + (" i_rsph_apr" if self.levels else "")
             lmp.command(f"dump snap all custom {every} {out / 'snap.dump'} {cols}")
-        lmp.command("run 100000000")
+        if self.force_every > 0:
+            lmp.command(f'fix force all print {int(self.force_every)} "$(time:%.10g) $(f_body[1]:%.10g) '
+                        f'$(f_body[2]:%.10g)" file {out / "force.dat"} screen no title "# time fx fy"')
+        from ..progress import follow_log
+        with follow_log(out / "log.lammps", self.end_time(), enabled=self.progress and (comm is None or comm.rank == 0)):
+            lmp.command("run 100000000")
         res = dict(natoms=lmp.get_natoms(), steps=lmp.extract_global("ntimestep"),
                    time=lmp.extract_global("atime"), wall_before=wall_before)
         n = lmp.extract_global("nlocal")

@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""Symmetric wedge entering still water at constant speed (deadrise 10 and 20 deg): the pressure
+along the face against Wagner theory, the force against the modified Logvinovich model (MLM,
+Korobkin 2004), the spray root's position and speed against Wagner's c(t).
+
+    python examples/wedge/run.py                       # CI size: B/dx = 100, both angles
+    python examples/wedge/run.py --bdx 50 100 200      # the convergence study of the README
+
+The half-width is compared at the time since the contact that the force shows (see analyse).
+"""
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+from riemannsph import theory  # noqa: E402
+from riemannsph.checks import Check, finish  # noqa: E402
+from riemannsph.scenes import WedgeScene  # noqa: E402
+
+B, V, RHO = 0.1, 1.0, 1000.0
+WINDOW = (0.3, 0.85)        # part of the run (of its end time) over which rates are fitted
+
+
+def analyse(sc, out):
+    """figures of one run against Wagner and the MLM. The body feels the water a little before
+    the geometric contact (its wall condition acts across the kernel radius), which shifts every
+    history in time by a fraction of dx/V; the time origin t0 is therefore the zero of a line
+    fitted to the force over the window, and the half-width is compared at t - t0. The growth
+    rate of the force needs no origin."""
+    f = np.loadtxt(out / "force.dat", ndmin=2)
+    tf, F = f[:, 0], (2.0 if sc.half else 1.0) * f[:, 2]          # the whole wedge
+    d = np.loadtxt(out / "probes.dat", comments="#", ndmin=2)
+    n = len(sc.probes)
+    tp, P = d[:, 0], d[:, 1:1 + n]
+    xs = np.array(sc.probes) * math.cos(math.radians(sc.beta))
+    lo, hi = WINDOW[0] * sc.t_end, WINDOW[1] * sc.t_end
+    wf, w = (tf > lo) & (tf < hi), (tp > lo) & (tp < hi)
+    slope, icpt = np.polyfit(tf[wf], F[wf], 1)
+    t0 = -icpt / slope                                          # the force's contact time
+    t_geom = 0.5 * sc.dx / sc.V                                 # keel at dx/2 above the water
+    i_peak = np.argmax(P, axis=1)
+    x_root, p_max = xs[i_peak], P[np.arange(len(tp)), i_peak]
+    k = np.argmin(np.abs(tp - hi))
+    g = theory.wagner_gamma(sc.beta)
+    slope_mlm = theory.mlm_wedge_force(RHO, sc.V, 1.0, sc.beta)
+    q = 0.5 * RHO * sc.V ** 2
+    return dict(beta=sc.beta, bdx=round(B / sc.dx), dx=sc.dx, c0=sc.c0, t_end=sc.t_end, half=sc.half, t0=t0,
+                contact_lead_dx=(t_geom - t0) * sc.V / sc.dx,
+                force_slope_ratio=slope / slope_mlm,
+                force_slope_wagner_ratio=slope / theory.wagner_wedge_force(RHO, sc.V, 1.0, sc.beta),
+                half_width=float(x_root[k]), half_width_time=float(tp[k] - t0),
+                half_width_ratio=float(x_root[k] / theory.wagner_half_width(sc.V, tp[k] - t0, sc.beta)),
+                half_width_ratio_geom=float(x_root[k] / theory.wagner_half_width(sc.V, tp[k] - t_geom, sc.beta)),
+                root_speed_ratio=float(np.polyfit(tp[w], x_root[w], 1)[0] / (g * sc.V)),
+                cp_max=float(np.mean(p_max[w]) / q), cp_max_wagner=g * g,
+                cp_max_x_over_c=float(np.mean(x_root[w] / theory.wagner_half_width(sc.V, tp[w] - t0, sc.beta))))
+
+
+def run_case(beta, bdx, out, reuse=False, nprocs=1):
+    sc = WedgeScene(beta=beta, V=V, half_breadth=B, dx=B / bdx, out=str(out))
+    done = out / "result.json"
+    if reuse and done.is_file():
+        res = json.loads(done.read_text())
+    else:
+        t = time.time()
+        res = sc.run()
+        res["wall"] = time.time() - t
+        res["particle_steps_per_s"] = res["natoms"] * res["steps"] / res["wall"]
+        done.write_text(json.dumps(res, indent=1))
+    res.update(analyse(sc, out))
+    return sc, res
+
+
+def plot(cases, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for sc, r in cases:
+        out = Path(sc.out)
+        t0 = r["t0"]
+        f = np.loadtxt(out / "force.dat", ndmin=2)
+        tt = f[:, 0] - t0
+        ax[0].plot(tt / sc.t_end, (2 if sc.half else 1) * f[:, 2] / (RHO * V ** 3 * sc.t_end), label=f"rsph {sc.beta:g} deg, B/dx {r['bdx']}")
+        d = np.loadtxt(out / "probes.dat", comments="#", ndmin=2)
+        k = np.argmin(np.abs(d[:, 0] - t0 - 0.7 * sc.t_end))
+        c = theory.wagner_half_width(V, d[k, 0] - t0, sc.beta)
+        xs = np.array(sc.probes) * math.cos(math.radians(sc.beta))
+        ax[1].plot(xs / c, d[k, 1:1 + len(sc.probes)] / (0.5 * RHO * V * V), label=f"rsph {sc.beta:g} deg, B/dx {r['bdx']}")
+    for beta in sorted({sc.beta for sc, _ in cases}):
+        sc = next(s for s, _ in cases if s.beta == beta)
+        tt = np.linspace(0, sc.t_end, 50)
+        ax[0].plot(tt / sc.t_end, [theory.mlm_wedge_force(RHO, V, x, beta) / (RHO * V ** 3 * sc.t_end) for x in tt], "k--", lw=1)
+        ax[0].plot(tt / sc.t_end, theory.wagner_wedge_force(RHO, V, tt, beta) / (RHO * V ** 3 * sc.t_end), "k:", lw=1)
+        q = np.linspace(0, 0.995, 200)
+        ax[1].plot(q, theory.wagner_cp(q, 1.0, beta), "k:", lw=1)
+        ax[1].plot(q, theory.mlm_wedge_cp(q, 1.0, beta), "k--", lw=1)
+    ax[0].set(xlabel="t / t_end", ylabel="F / (rho V^3 t_end)", title="force (-- MLM, : Wagner)")
+    ax[1].set(xlabel="x / c_Wagner", ylabel="C_p = 2p/(rho V^2)", title="face pressure at 0.7 t_end", ylim=(0, None))
+    for a in ax:
+        a.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--beta", type=float, nargs="+", default=[10.0, 20.0])
+    ap.add_argument("--bdx", type=int, nargs="+", default=[100], help="half-breadth over spacing")
+    ap.add_argument("--out", default=str(ROOT / "out" / "wedge"))
+    ap.add_argument("--reuse", action="store_true", help="take finished runs found in --out")
+    ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
+    a = ap.parse_args(argv)
+    out = Path(a.out).resolve()
+    cases = []
+    for beta in a.beta:
+        for bdx in a.bdx:
+            cases.append(run_case(beta, bdx, out / f"beta{beta:g}_bdx{bdx}", reuse=a.reuse))
+    print(f"{'beta':>5} {'B/dx':>5} {'dF/dt:MLM':>9} {'dF/dt:W':>7} {'c:c_W':>6} {'c:c_W geo':>9} {'lead/dx':>7} "
+          f"{'Cp_max':>6} {'Wagner':>6} {'x_pk/c':>6} {'inside':>6} {'run s':>6} {'p-steps/s':>9}")
+    rows, checks = [], []
+    for sc, r in cases:
+        row = {k: r[k] for k in ("beta", "bdx", "half", "force_slope_ratio", "force_slope_wagner_ratio",
+                                 "half_width_ratio", "half_width_ratio_geom", "contact_lead_dx", "root_speed_ratio",
+                                 "cp_max", "cp_max_wagner", "cp_max_x_over_c", "inside", "wall",
+                                 "particle_steps_per_s", "natoms", "steps")}
+        rows.append(row)
+        print(f"{row['beta']:5g} {row['bdx']:5d} {row['force_slope_ratio']:9.3f} {row['force_slope_wagner_ratio']:7.3f} "
+              f"{row['half_width_ratio']:6.3f} {row['half_width_ratio_geom']:9.3f} {row['contact_lead_dx']:7.2f} "
+              f"{row['cp_max']:6.1f} {row['cp_max_wagner']:6.1f} {row['cp_max_x_over_c']:6.3f} {row['inside']:6d} "
+              f"{row['wall']:6.0f} {row['particle_steps_per_s']:9.3g}")
+        common = dict(wall_s=r["wall"], particles=r["natoms"], steps=r["steps"])
+        name = f"{r['beta']:g}deg B/dx={r['bdx']}"
+        checks += [Check("wedge", f"force rate / MLM {name}", row["force_slope_ratio"], 1.0, 0.10, "rel", **common),
+                   Check("wedge", f"half-width / Wagner {name}", row["half_width_ratio"], 1.0, 0.05, "rel", **common,
+                         note=f"at t - t0 = {r['half_width_time']:.4g} s"),
+                   Check("wedge", f"fluid inside the wedge {name}", row["inside"], 0, 0, "max", **common)]
+    (out / "summary.json").write_text(json.dumps(rows, indent=1))
+    plot(cases, out / "wedge.png")
+    print(f"plot: {out / 'wedge.png'}")
+    for c in checks:
+        print(c.line())
+    return finish(checks, a.report)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
