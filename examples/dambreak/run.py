@@ -24,6 +24,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "python"))
 from riemannsph import run_input  # noqa: E402
+from riemannsph.progress import follow_log  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
 
 REF = json.loads((HERE / "reference.json").read_text())
@@ -40,7 +41,8 @@ def simulate(nx, out, tend=TMAX, **kw):
     t0 = time.perf_counter()
     log = out / f"log_{nx}.lammps"
     print(f"      running 2D dam break a/dx = {nx} (progress: tail -f {log})", flush=True)
-    lmp = run_input(HERE / "in.dambreak", {"nx": nx, "tend": tend, "out": out, **kw}, log=str(log))
+    with follow_log(log, tend, desc=f"rsph a/dx={nx}"):     # T = t sqrt(2g/a), as the log
+        lmp = run_input(HERE / "in.dambreak", {"nx": nx, "tend": tend, "out": out, **kw}, log=str(log))
     wall = time.perf_counter() - t0
     natoms, steps = lmp.get_natoms(), lmp.extract_global("ntimestep")
     mass = lmp.extract_fix("int", 0, 1, 0)

@@ -23,6 +23,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
+from riemannsph.progress import follow_log  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
 
 G, RHO0 = 9.81, 1000.0
@@ -79,9 +80,10 @@ def run_rsph(hdx, out, H=0.3, tend=8.0, nprocs=1, pair="", shift="yes", reuse=Fa
                                      "-nocite", "-var", "plugin", plugin, "-var", "out", str(out),
                                      "-var", "H", str(H), "-var", "Hdx", str(hdx), "-var", "tend", str(tend),
                                      "-var", "pair", pair, "-var", "shift", shift]
-        print(f"      rsph      H/dx = {hdx} on {nprocs} rank(s) (progress: tail -f {log})", flush=True)
+        print(f"      rsph      H/dx = {hdx} on {nprocs} rank(s) (log: {log})", flush=True)
         t0 = time.perf_counter()
-        subprocess.run(cmd, check=True, cwd=HERE)
+        with follow_log(log, tend, desc=f"rsph H/dx={hdx}"):     # T = t sqrt(g/H), as the log
+            subprocess.run(cmd, check=True, cwd=HERE)
         (out / "wall_s").write_text(f"{time.perf_counter() - t0:.3f}\n")
     loop = finished(log)
     wall = float((out / "wall_s").read_text()) if (out / "wall_s").exists() else float(loop[3])

@@ -8,7 +8,7 @@ coarsest spacing 100 mm and `--levels` levels of refinement in boxes that ride o
 
 A row of probes along the centreline gives the peak arrival times, hence U_P relative to
 the plate (linear fit over one phase of the root: past its regime change where three probes lie
-there, else before it; the README's "What the resolution sets" says where each phase lies in
+there, else before it; doc/validation/ditching.md section 1 ("What the resolution sets") says where each phase lies in
 wetted length over dx_min, and that the fit past the change means what it says only up to about
 260 dx_min, where at 6 levels the peak flattens); the peak C_p = p/(rho (U^2+V^2)/2) at the last probe is compared
 with (U+U_P)^2/(U^2+V^2) (physics.md 4.4). Probe names: P4, P8 and P16 are placed here at

@@ -184,7 +184,7 @@ def test_piston_sweeps_the_water_volume(lmp, tmp_path, U, pair, restart, tol):
 
 
 def test_a_wall_acts_on_water_one_spacing_before_it_reaches_it():
-    """Contact in SPH is kernel overlap (scripts/wall_gap.py; the ditching README's "The water on
+    """Contact in SPH is kernel overlap (scripts/wall_gap.py; doc/validation/ditching.md section 6, "The water on
     the face"). A wall at 4.3 m/s meeting still water in contact (first row dx/2 from its face)
     gives the water hammer at once; with the first row 1.5 dx from the face the wall compresses
     that row to about the water hammer within 12 steps, while it is still more than 1.4 dx away and
