@@ -4,9 +4,38 @@ import numpy as np
 
 
 def read_probes(path):
-    """A probe file: '# time p1 p2 ...' header lines, then rows. Returns (t, P[n_t, n_probes])."""
+    """A probe file: '# time p1 p2 ...' header lines, then rows. Returns (t, P[n_t, n_columns])
+    with every column after the time (point values, then sensors, filtered, pstar as written)."""
     data = np.loadtxt(path, comments="#", ndmin=2)
     return data[:, 0], data[:, 1:]
+
+
+def read_probe_columns(path):
+    """A probe file of fix rsph/probe by its header: dict with 't', 'names' (the probes of the
+    '# probes (...):' line, as text: s, '(s,w)' in 3D, '(x,y[,z])' for free points) and one
+    array [n_t, n_probes] per block of the '# time' line: 'p' (point values), and where written
+    'sensor', 'filtered', 'pstar' (the wall pressure p* of pair rsph)."""
+    names, cols = None, None
+    with open(path) as f:
+        for line in f:
+            if not line.startswith("#"):
+                break
+            if line.startswith("# probes"):
+                names = line.split(":", 1)[1].split()
+            elif line.startswith("# time"):
+                cols = line.split()[2:]
+    if cols is None:
+        raise ValueError(f"{path}: no '# time ...' header line (not a fix rsph/probe file)")
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    if data.shape[1] != 1 + len(cols):
+        raise ValueError(f"{path}: rows of {data.shape[1]} columns for a header of {1 + len(cols)}")
+    out = dict(t=data[:, 0], names=names)
+    for k, c in enumerate(cols):
+        block = c.rstrip("0123456789")
+        out.setdefault(block, []).append(k + 1)
+    for block in [c for c in out if c not in ("t", "names")]:
+        out[block] = data[:, out[block]]
+    return out
 
 
 def moving_average(t, p, target_rate):

@@ -20,7 +20,7 @@ ComputeRsphAtom::ComputeRsphAtom(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 3) error->all(FLERR, "compute rsph/atom takes no arguments: compute ID group rsph/atom");
   peratom_flag = 1;
-  size_peratom_cols = 3;
+  size_peratom_cols = 5;
 }
 
 ComputeRsphAtom::~ComputeRsphAtom()
@@ -32,6 +32,13 @@ void ComputeRsphAtom::init()
 {
   pair = PairRsph::find(lmp, "compute rsph/atom");
   fint = FixRsphIntegrate::find(lmp, "compute rsph/atom");
+  // columns 4-5 (p*_w of wall particles and its weight) cost the pair a reverse communication per step: asked
+  // for only where the group holds wall particles
+  int mine = 0, any = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && fint->is_wall(atom->type[i])) mine = 1;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) pair->request_wall_pressure();
 }
 
 void ComputeRsphAtom::compute_peratom()
@@ -40,14 +47,19 @@ void ComputeRsphAtom::compute_peratom()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(values);
-    memory->create(values, nmax, 3, "rsph/atom:values");
+    memory->create(values, nmax, 5, "rsph/atom:values");
     array_atom = values;
   }
   const int *mask = atom->mask, *type = atom->type;
   const double *rho = atom->rho;
   for (int i = 0; i < atom->nlocal; i++) {
-    values[i][0] = values[i][1] = values[i][2] = 0.0;
-    if (!(mask[i] & groupbit) || fint->is_wall(type[i])) continue;
+    for (int c = 0; c < 5; c++) values[i][c] = 0.0;
+    if (!(mask[i] & groupbit)) continue;
+    if (fint->is_wall(type[i])) {
+      values[i][3] = pair->wall_pressure(i);
+      values[i][4] = pair->wall_wetness(i);
+      continue;
+    }
     const auto &e = fint->eos(type[i]);
     values[i][0] = e.pressure(rho[i]);
     values[i][1] = pair->lambda ? pair->lambda[i] : 0.0;
@@ -57,5 +69,5 @@ void ComputeRsphAtom::compute_peratom()
 
 double ComputeRsphAtom::memory_usage()
 {
-  return (double) nmax * 3 * sizeof(double);
+  return (double) nmax * 5 * sizeof(double);
 }

@@ -2,7 +2,8 @@
    riemannsph: compute rsph/atom
    Per-atom array: 1 pressure p (EOS of rho; mirrored walls report 0),
    2 lambda (smallest eigenvalue of the renormalisation matrix B, the
-   free-surface indicator), 3 sound speed c.
+   free-surface indicator), 3 sound speed c; for wall particles 4 the wall
+   pressure p*_w (pair rsph; 0 when dry) and 5 its weight sum_k W_wk V_k.
 ------------------------------------------------------------------------- */
 #ifdef COMPUTE_CLASS
 // clang-format off

@@ -25,11 +25,14 @@ using namespace RiemannSPH;
 
 /* fix ID group rsph/probe [body BODY] edge x y z tangent tx ty tz normal nx ny nz
        length L [width W] probes N s1 ... sN (2D) | probes N s1 w1 ... sN wN (3D)
-       [diameter D] [every N | rate HZ] [filter HZ] file NAME */
+       | probes row s0 s1 ds [w] [row ...] (probes may repeat) [diameter D] [pstar yes|no]
+       [every N | rate HZ] [filter HZ] file NAME
+   fix ID group rsph/probe [body BODY] points N x1 y1 [z1] ... [every N | rate HZ] [filter HZ]
+       file NAME */
 FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), body(nullptr), fint(nullptr), pair(nullptr), length(0.0), width(0.0),
-    diameter(0.0), nprobe(0), nsub(1), every_steps(1), rate(0.0), filter_rate(0.0),
-    next_sample(0.0), fp(nullptr)
+    diameter(0.0), nprobe(0), nsub(1), every_steps(1), free_points(0), want_pstar(0), rate(0.0),
+    filter_rate(0.0), next_sample(0.0), fp(nullptr)
 {
   const int dim = domain->dimension;
   for (int a = 0; a < 3; a++) origin[a] = tangent[a] = normal[a] = binormal[a] = 0.0;
@@ -68,17 +71,56 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       width = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (key == "probes" && iarg + 1 < narg && strcmp(arg[iarg + 1], "row") == 0) {
+      // rows: s0, s0 + ds, ... up to s1 (s1 itself when (s1 - s0)/ds is whole), at w in 3D
+      iarg++;
+      while (iarg < narg && strcmp(arg[iarg], "row") == 0) {
+        const int per = (dim == 3) ? 4 : 3;
+        if (iarg + per + 1 > narg)
+          utils::missing_cmd_args(FLERR, dim == 3 ? "fix rsph/probe probes row s0 s1 ds w"
+                                                  : "fix rsph/probe probes row s0 s1 ds", error);
+        const double s0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        const double s1 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        const double ds = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        const double w = dim == 3 ? utils::numeric(FLERR, arg[iarg + 4], false, lmp) : 0.0;
+        if (ds <= 0.0 || s1 < s0)
+          error->all(FLERR, "fix rsph/probe: probes row {} {} {} needs s1 >= s0 and a step ds > 0",
+                     arg[iarg + 1], arg[iarg + 2], arg[iarg + 3]);
+        const double steps = floor((s1 - s0) / ds + 1e-9);
+        if (steps > 1e6)
+          error->all(FLERR, "fix rsph/probe: probes row {} {} {} makes more than a million probes: "
+                     "take a larger step ds", arg[iarg + 1], arg[iarg + 2], arg[iarg + 3]);
+        for (int k = 0; k <= (int) steps; k++) {
+          const double sk = s0 + k * ds;
+          spos.push_back(fabs(sk - s1) < 1e-9 * ds ? s1 : sk);
+          wpos.push_back(w);
+        }
+        iarg += per + 1;
+      }
     } else if (key == "probes") {
       need(1);
-      nprobe = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (nprobe < 1) error->all(FLERR, "fix rsph/probe: probes needs a count >= 1");
+      const int n = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (n < 1) error->all(FLERR, "fix rsph/probe: probes needs a count >= 1 or 'row s0 s1 ds'");
       const int per = (dim == 3) ? 2 : 1;
-      need(1 + per * nprobe);
-      for (int k = 0; k < nprobe; k++) {
+      need(1 + per * n);
+      for (int k = 0; k < n; k++) {
         spos.push_back(utils::numeric(FLERR, arg[iarg + 2 + per * k], false, lmp));
         wpos.push_back(dim == 3 ? utils::numeric(FLERR, arg[iarg + 3 + per * k], false, lmp) : 0.0);
       }
-      iarg += 2 + per * nprobe;
+      iarg += 2 + per * n;
+    } else if (key == "points") {
+      need(1);
+      const int n = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (n < 1) error->all(FLERR, "fix rsph/probe: points needs a count >= 1");
+      need(1 + dim * n);
+      for (int k = 0; k < n; k++)
+        for (int a = 0; a < 3; a++)
+          free_xyz.push_back(a < dim ? utils::numeric(FLERR, arg[iarg + 2 + dim * k + a], false, lmp) : 0.0);
+      iarg += 2 + dim * n;
+    } else if (key == "pstar") {
+      need(1);
+      want_pstar = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (key == "diameter") {
       need(1);
       diameter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -106,13 +148,30 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
     } else
       error->all(FLERR,
                  "fix rsph/probe: unknown keyword '{}' (known: body, edge, tangent, normal, "
-                 "length, width, probes, diameter, every, rate, filter, file)",
+                 "length, width, probes, points, diameter, pstar, every, rate, filter, file)",
                  key);
   }
+  if (filename.empty()) error->all(FLERR, "fix rsph/probe needs 'file NAME'");
+  free_points = !free_xyz.empty();
+  if (free_points) {
+    // free points in the fluid: no face, so no sensor across it and no wall pressure
+    if (have_edge || have_t || have_n || !spos.empty() || length > 0.0 || width > 0.0)
+      error->all(FLERR, "fix rsph/probe: 'points' are free points in the fluid; a face takes edge, "
+                 "tangent, normal, length and probes: define one fix for each");
+    if (diameter > 0.0)
+      error->all(FLERR, "fix rsph/probe: a free point has no face to average a sensor over: drop "
+                 "'diameter' with 'points'");
+    if (want_pstar)
+      error->all(FLERR, "fix rsph/probe: the wall pressure (pstar) is read on a face: drop 'pstar' "
+                 "with 'points'");
+    nprobe = free_xyz.size() / 3;
+    init_vectors();
+    return;
+  }
+  nprobe = spos.size();
   if (!have_edge || !have_t || !have_n || nprobe == 0 || length <= 0.0)
     error->all(FLERR, "fix rsph/probe needs edge, tangent, normal, length and probes (and body BODY "
-               "for a face that moves with a fix rsph/body)");
-  if (filename.empty()) error->all(FLERR, "fix rsph/probe needs 'file NAME'");
+               "for a face that moves with a fix rsph/body), or free points 'points N x y ...'");
   if (dim == 3 && width <= 0.0) error->all(FLERR, "fix rsph/probe: 3D needs 'width W' of the face");
   auto unit = [&](double *v, const char *what) {
     const double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -134,14 +193,21 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "fix rsph/probe: probe {} at w = {} is off the face (|w| <= {})", k + 1,
                  wpos[k], 0.5 * width);
   }
+  init_vectors();
+}
+
+// global vector: per probe the sensor (or point) value, then with pstar the wall pressures
+void FixRsphProbe::init_vectors()
+{
   vector_flag = 1;
-  size_vector = nprobe;
+  size_vector = want_pstar ? 2 * nprobe : nprobe;
   global_freq = 1;
   extvector = 0;
   nevery = 1;
   point.assign(nprobe, 0.0);
   sensor.assign(nprobe, 0.0);
   filtered.assign(nprobe, 0.0);
+  pstar.assign(nprobe, 0.0);
 }
 
 FixRsphProbe::~FixRsphProbe()
@@ -164,6 +230,7 @@ void FixRsphProbe::init()
   }
   pair = PairRsph::find(lmp, "fix rsph/probe");
   fint = FixRsphIntegrate::find(lmp, "fix rsph/probe");
+  if (want_pstar) pair->request_wall_pressure();
 
   // sensor resolution: sub-points every quarter of the finest fluid spacing
   double dxmin = 1e300;
@@ -176,15 +243,30 @@ void FixRsphProbe::init()
   if (comm->me == 0 && !fp) {
     fp = fopen(filename.c_str(), "w");
     if (!fp) error->one(FLERR, "fix rsph/probe: cannot open file {}", filename);
-    if (body)
-      fprintf(fp, "# fix rsph/probe %s: Shepard-interpolated fluid pressure on the face of body %s\n",
-              id, bodyid.c_str());
-    else
-      fprintf(fp, "# fix rsph/probe %s: Shepard-interpolated fluid pressure on a fixed wall face\n", id);
-    fprintf(fp, "# probes (s%s):", domain->dimension == 3 ? ", w" : "");
-    for (int k = 0; k < nprobe; k++) {
-      if (domain->dimension == 3) fprintf(fp, " (%g,%g)", spos[k], wpos[k]);
-      else fprintf(fp, " %g", spos[k]);
+    const int dim = domain->dimension;
+    if (free_points) {
+      fprintf(fp, "# fix rsph/probe %s: Shepard-interpolated fluid pressure at free points", id);
+      if (body) fprintf(fp, " moving with body %s", bodyid.c_str());
+      fprintf(fp, "\n# probes (x, y%s):", dim == 3 ? ", z" : "");
+      for (int k = 0; k < nprobe; k++) {
+        const double *c = &free_xyz[3 * k];
+        if (dim == 3) fprintf(fp, " (%g,%g,%g)", c[0], c[1], c[2]);
+        else fprintf(fp, " (%g,%g)", c[0], c[1]);
+      }
+    } else {
+      if (body)
+        fprintf(fp, "# fix rsph/probe %s: Shepard-interpolated fluid pressure on the face of body %s\n",
+                id, bodyid.c_str());
+      else
+        fprintf(fp, "# fix rsph/probe %s: Shepard-interpolated fluid pressure on a fixed wall face\n", id);
+      if (want_pstar)
+        fprintf(fp, "# pstarK: wall pressure p* of pair rsph at face point K (its force evaluation at "
+                "the start of the step)\n");
+      fprintf(fp, "# probes (s%s):", dim == 3 ? ", w" : "");
+      for (int k = 0; k < nprobe; k++) {
+        if (dim == 3) fprintf(fp, " (%g,%g)", spos[k], wpos[k]);
+        else fprintf(fp, " %g", spos[k]);
+      }
     }
     fprintf(fp, "\n# time");
     for (int k = 0; k < nprobe; k++) fprintf(fp, " p%d", k + 1);
@@ -192,6 +274,8 @@ void FixRsphProbe::init()
       for (int k = 0; k < nprobe; k++) fprintf(fp, " sensor%d", k + 1);
     if (filter_rate > 0.0)
       for (int k = 0; k < nprobe; k++) fprintf(fp, " filtered%d", k + 1);
+    if (want_pstar)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " pstar%d", k + 1);
     fprintf(fp, "\n");
   }
 }
@@ -226,8 +310,10 @@ void FixRsphProbe::check_face()
       if (c[a] < domain->boxlo[a] || c[a] > domain->boxhi[a]) inside = false;
     if (!inside)
       error->all(FLERR, "fix rsph/probe: probe {} at ({:.6g}, {:.6g}, {:.6g}) is outside the "
-                 "simulation box: check edge, tangent and s", k + 1, c[0], c[1], c[2]);
+                 "simulation box: check {}", k + 1, c[0], c[1], c[2],
+                 free_points ? "its coordinates in 'points'" : "edge, tangent and s");
   }
+  if (free_points) return;    // a free point lies anywhere in the box
   double **x = atom->x;
   const int *type = atom->type;
   std::vector<double> near(nprobe, 1e300), all(nprobe);
@@ -260,6 +346,11 @@ void FixRsphProbe::points(std::vector<double> &xyz) const
   if (body) body->displacement(disp);
   const int dim = domain->dimension;
   xyz.clear();
+  if (free_points) {
+    for (int k = 0; k < nprobe; k++)
+      for (int a = 0; a < 3; a++) xyz.push_back(free_xyz[3 * k + a] + disp[a]);
+    return;
+  }
   for (int k = 0; k < nprobe; k++) {
     double c[3];
     for (int a = 0; a < 3; a++)
@@ -295,11 +386,11 @@ void FixRsphProbe::sample(double time)
   for (int t = 1; t <= atom->ntypes; t++) Rmax = MAX(Rmax, pair->cut[t][t]);
   const int dim = domain->dimension;
   double **x = atom->x;
-  const int *type = atom->type;
+  const int *type = atom->type, *mask = atom->mask;
   const double *rho = atom->rho, *vol = atom->vfrac;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = type[i];
-    if (fint->is_wall(t) || pair->is_passive(i)) continue;
+    if (!(mask[i] & groupbit) || fint->is_wall(t) || pair->is_passive(i)) continue;
     bool near = true;
     for (int a = 0; a < dim; a++)
       if (x[i][a] < lo[a] - Rmax || x[i][a] > hi[a] + Rmax) near = false;
@@ -333,6 +424,7 @@ void FixRsphProbe::sample(double time)
     for (int q = k * per + 1; q < (k + 1) * per; q++) s += val(q);
     sensor[k] = s / (per - 1);
   }
+  if (want_pstar) wall_pressure(xyz, per);
   if (filter_rate > 0.0) {
     window.emplace_back(time, diameter > 0.0 ? sensor : point);
     while (!window.empty() && window.front().first < time - 1.0 / filter_rate) window.pop_front();
@@ -349,6 +441,8 @@ void FixRsphProbe::sample(double time)
       for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", sensor[k]);
     if (filter_rate > 0.0)
       for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", filtered[k]);
+    if (want_pstar)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", pstar[k]);
     fprintf(fp, "\n");
     fflush(fp);
   }
@@ -366,8 +460,49 @@ void FixRsphProbe::end_of_step()
   sample(time);
 }
 
-// latest sensor value (point value without a sensor diameter)
+/* wall pressure at each face point (the centres, every per-th of xyz): the wall particles of
+   the group in the kernel of their type, each with its p*_w (pair rsph) weighted by W V_w and
+   by its wetness S_w = sum_k W_wk V_k, so that p* is the mean of the pairs' p* around the point
+   in both kernels; a wall particle that meets no fluid drops out, a point with none reads 0 */
+void FixRsphProbe::wall_pressure(const std::vector<double> &xyz, int per)
+{
+  std::vector<double> loc(2 * nprobe, 0.0), all(2 * nprobe, 0.0);
+  const int dim = domain->dimension;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, Rmax = 0.0;
+  for (int k = 0; k < nprobe; k++)
+    for (int a = 0; a < 3; a++) lo[a] = MIN(lo[a], xyz[3 * k * per + a]), hi[a] = MAX(hi[a], xyz[3 * k * per + a]);
+  for (int t = 1; t <= atom->ntypes; t++) Rmax = MAX(Rmax, pair->cut[t][t]);
+  double **x = atom->x;
+  const int *type = atom->type, *mask = atom->mask;
+  const double *vol = atom->vfrac;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = type[i];
+    if (!(mask[i] & groupbit) || !fint->is_wall(t)) continue;
+    const double S = pair->wall_wetness(i);
+    if (S <= 0.0) continue;
+    bool near = true;
+    for (int a = 0; a < dim; a++)
+      if (x[i][a] < lo[a] - Rmax || x[i][a] > hi[a] + Rmax) near = false;
+    if (!near) continue;
+    const double R = pair->cut[t][t], ps = pair->wall_pressure(i);
+    for (int k = 0; k < nprobe; k++) {
+      const double *c = &xyz[3 * k * per];
+      double r2 = 0.0;
+      for (int a = 0; a < dim; a++) r2 += (x[i][a] - c[a]) * (x[i][a] - c[a]);
+      if (r2 >= R * R) continue;
+      const double r = sqrt(r2);
+      const double w = (dim == 2 ? wendland_w<2>(r, R) : wendland_w<3>(r, R)) * vol[i] * S;
+      loc[2 * k] += ps * w;
+      loc[2 * k + 1] += w;
+    }
+  }
+  MPI_Allreduce(loc.data(), all.data(), 2 * nprobe, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < nprobe; k++) pstar[k] = all[2 * k + 1] > 0.0 ? all[2 * k] / all[2 * k + 1] : 0.0;
+}
+
+// latest sensor value (point value without a sensor diameter), then with pstar the wall pressures
 double FixRsphProbe::compute_vector(int n)
 {
+  if (n >= nprobe) return pstar[n - nprobe];
   return diameter > 0.0 ? sensor[n] : point[n];
 }

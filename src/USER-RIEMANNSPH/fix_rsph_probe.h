@@ -1,18 +1,22 @@
 /* -*- c++ -*- ----------------------------------------------------------
    riemannsph: fix rsph/probe
-   Pressure probes on the wetted face of a body or of a fixed wall, as a
-   sensor sees them. The face is given at the first run (an edge point, the
-   unit tangent along the face, the unit normal into the fluid); probes sit
-   at s along the face from the edge point (the edge's middle in 3D) and,
-   in 3D, at a signed offset w across it; they move with the body (body BODY) or stay where they are (a tank wall).
+   Pressure probes, as a sensor sees them, on the wetted face of a body or
+   of a fixed wall, or at free points in the fluid. A face is given at the
+   first run (an edge point, the unit tangent along the face, the unit normal
+   into the fluid); probes sit at s along the face from the edge point (the
+   edge's middle in 3D) and, in 3D, at a signed offset w across it, listed or
+   in rows of equal steps; free points are given by their coordinates. They
+   move with a body (body BODY) or stay where they are.
    The pressure is the Shepard interpolation of the fluid particles'
-   pressure at the face point, sum p_j W_j V_j / sum W_j V_j over the
-   active fluid particles (walls and passive particles left out, so the
-   face value is the fluid's);
-   with a sensor diameter it is also averaged over the sensor (segment in
-   2D, disc in 3D). Samples are taken every N steps or at a given rate,
-   optionally also through a trailing moving average of a target rate, and
-   written to a file: time, then per probe point [sensor] [filtered].
+   pressure at the point, sum p_j W_j V_j / sum W_j V_j over the active
+   fluid particles of the fix's group (walls and passive particles left
+   out, so the face value is the fluid's); with a sensor diameter it is also
+   averaged over the sensor (segment in 2D, disc in 3D) of a face probe.
+   With pstar, a face probe also reads the wall pressure p* of pair rsph
+   (its wall Riemann problem) at the face point, from the wall particles of
+   the group. Samples are taken every N steps or at a given rate, optionally
+   also through a trailing moving average of a target rate, and written to
+   a file: time, then per probe point [sensor] [filtered] [pstar].
 ------------------------------------------------------------------------- */
 #ifdef FIX_CLASS
 // clang-format off
@@ -48,15 +52,18 @@ class FixRsphProbe : public Fix {
   class PairRsph *pair;
   double origin[3], tangent[3], normal[3], binormal[3], length, width, diameter;
   std::vector<double> spos, wpos;    // probe coordinates along (and across) the face
-  int nprobe, nsub, every_steps;
+  std::vector<double> free_xyz;      // or: free points, 3 per probe (at the first run)
+  int nprobe, nsub, every_steps, free_points, want_pstar;
   double rate, filter_rate, next_sample;
-  std::vector<double> point, sensor, filtered;    // latest values per probe
+  std::vector<double> point, sensor, filtered, pstar;    // latest values per probe
   std::deque<std::pair<double, std::vector<double>>> window;
   FILE *fp;
 
   void sample(double time);
   void points(std::vector<double> &xyz) const;
   void check_face();
+  void wall_pressure(const std::vector<double> &xyz, int per);
+  void init_vectors();
 };
 
 }    // namespace LAMMPS_NS

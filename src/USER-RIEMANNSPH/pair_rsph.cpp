@@ -34,7 +34,7 @@ using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
 namespace {
-enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_SHEPARD, COMM_PASSIVE, COMM_FACE, COMM_WALLN, COMM_WFACES };
+enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_SHEPARD, COMM_PASSIVE, COMM_FACE, COMM_WALLN, COMM_WFACES, COMM_WALLP };
 constexpr int WN = 3 * MAX_FACES;    // face directions per wall particle (rsph_wall_normal.h)
 constexpr int FACESET = sizeof(FaceSet) / sizeof(double);    // a fluid particle's faces, packed
 static_assert(sizeof(FaceSet) == FACESET * sizeof(double), "FaceSet packs into doubles");
@@ -73,6 +73,8 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   mix_built = -1;
   wn_built = -1;
   any_wall = 0;
+  want_wallp = wallp_on = 0;
+  wallp_step = -1;
   nacc = ngrad = 0;
   dim_ = 2;
   commstage = COMM_NONE;
@@ -207,6 +209,7 @@ void PairRsph::coeff(int narg, char **arg)
 
 void PairRsph::init_style()
 {
+  want_wallp = 0;    // fix rsph/probe pstar and compute rsph/atom ask again in their init
   if (!atom->rho_flag || !atom->vfrac_flag || !atom->rmass_flag || !atom->vest_flag ||
       !atom->style_match("rsph"))
     error->all(FLERR, "pair_style rsph requires atom_style rsph (found atom_style {})",
@@ -349,6 +352,13 @@ template <int DIM> void PairRsph::dispatch()
   comm->forward_comm(this);
   commstage = COMM_NONE;
 
+  // p*_w only where asked for, and only in LAMMPS's own evaluation of the step (setup, or the
+  // first of the step), not in the later stages of fix rsph/integrate's scheme
+  wallp_on = want_wallp && any_wall && (update->setupflag || update->ntimestep != wallp_step);
+  if (wallp_on) {
+    wallp_step = update->ntimestep;
+    wallp.assign(2 * (size_t) nall, 0.0);
+  }
   // the limiter in the low bits of LIM, the dissipation limiter in bit 4: both compile-time,
   // so the default (acoustic) loop carries no work for the option
   const int nw = force->newton_pair;
@@ -361,6 +371,15 @@ template <int DIM> void PairRsph::dispatch()
     case 18: nw ? pass2<DIM, 1, 18>() : pass2<DIM, 0, 18>(); break;
     case 19: nw ? pass2<DIM, 1, 19>() : pass2<DIM, 0, 19>(); break;
     default: nw ? pass2<DIM, 1, 16>() : pass2<DIM, 0, 16>(); break;
+  }
+  if (wallp_on) {
+    if (nw) {
+      commstage = COMM_WALLP;
+      comm->reverse_comm(this);
+      commstage = COMM_NONE;
+    }
+    for (int i = 0; i < atom->nlocal; i++)
+      if (wallp[2 * i + 1] > 0.0) wallp[2 * i] /= wallp[2 * i + 1];
   }
 }
 
@@ -587,6 +606,7 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   const double *grav = fint->gravity;
+  const bool wp = wallp_on;
   const Limiter lim = static_cast<Limiter>(LIM & 15);
   constexpr bool DLIM = (LIM >> 4) & 1;    // pair_style rsph dissipation limited
   constexpr int NS = Sym<DIM>::N, GW = DIM + NS;
@@ -663,6 +683,11 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
         const double rR = rk + rk * hyd / (ck * ck);
         const double uR = 2.0 * uw - uk;
         const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
+        if (wp && (wi || doj)) {    // p*_w: W_wk V_k-weighted, a separated pair holds 0
+          const double wk = knorm[itype][jtype] * s1 * s1 * s1 * s1 * (5.0 - 4.0 * s1) * vol[k];
+          wallp[2 * w] += (st.p < -wall_tension ? 0.0 : st.p) * wk;
+          wallp[2 * w + 1] += wk;
+        }
         // separation: a wall pushes but holds at most wall_tension; below it the
         // pair is a free surface (no force, no volume flux), as a cavity opening
         if (st.p < -wall_tension) continue;
@@ -814,6 +839,10 @@ int PairRsph::pack_reverse_comm(int n, int first, double *buf)
       for (int c = 0; c < 4; c++) buf[m++] = facedist[4 * i + c];
     return m;
   }
+  if (commstage == COMM_WALLP) {
+    for (int i = first; i < first + n; i++) buf[m++] = wallp[2 * i], buf[m++] = wallp[2 * i + 1];
+    return m;
+  }
   if (commstage == COMM_WFACES) {
     for (int i = first; i < first + n; i++) {
       memcpy(&buf[m], &wfaces[i], sizeof(FaceSet));
@@ -830,6 +859,10 @@ int PairRsph::pack_reverse_comm(int n, int first, double *buf)
 void PairRsph::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (commstage == COMM_WALLP) {
+    for (int k = 0; k < n; k++) wallp[2 * list[k]] += buf[m++], wallp[2 * list[k] + 1] += buf[m++];
+    return;
+  }
   if (commstage == COMM_WFACES) {
     for (int k = 0; k < n; k++, m += FACESET) {
       FaceSet o;
@@ -1185,7 +1218,7 @@ void PairRsph::read_restart_settings(FILE *fp)
 
 double PairRsph::memory_usage()
 {
-  return (double) nmax * (5 + nacc + ngrad + 6) * sizeof(double);
+  return (double) nmax * (5 + nacc + ngrad + 6) * sizeof(double) + wallp.size() * sizeof(double);
 }
 
 void *PairRsph::extract(const char *str, int &dim)

@@ -75,6 +75,15 @@ class PairRsph : public Pair {
   // fluid particles (owned, all ranks) more than a quarter of a wall spacing past a wall's
   // face; the face lies half a wall spacing outside the outer row of wall particles
   bigint count_past_walls();
+  // the wall pressure p*_w of each owned wall particle: the kernel-weighted mean of the wall
+  // Riemann pressure p* of its fluid pairs, sum_k p*_wk W_wk V_k / sum_k W_wk V_k (a separated
+  // pair counts with 0; 0 when dry), of LAMMPS's own force evaluation of the step (the one
+  // whose force fix rsph/body reports); made only while asked for since the last init (fix
+  // rsph/probe pstar, compute rsph/atom); wall_wetness is the weight sum_k W_wk V_k
+  void request_wall_pressure() { want_wallp = 1; }
+  bool has_wall_pressure() const { return want_wallp && any_wall; }
+  double wall_pressure(int i) const { return has_wall_pressure() && 2 * i < (int) wallp.size() ? wallp[2 * i] : 0.0; }
+  double wall_wetness(int i) const { return has_wall_pressure() && 2 * i < (int) wallp.size() ? wallp[2 * i + 1] : 0.0; }
 
  protected:
   RiemannSPH::Limiter limiter;
@@ -107,6 +116,10 @@ class PairRsph : public Pair {
   std::vector<RiemannSPH::FaceSet> wfaces;
   int any_wall;    // some atom type is a wall: without one, no face work at all
   bigint wn_built;
+  // p*_w sums per atom (owned + ghost, 2 per atom), then (owned) p*_w and the weight
+  std::vector<double> wallp;
+  int want_wallp, wallp_on;
+  bigint wallp_step;    // the step of the evaluation that made wallp
 
   void allocate();
   void grow();
