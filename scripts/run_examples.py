@@ -21,6 +21,7 @@ EXAMPLES = {                       # name: arguments of its run.py at CI size
     "apr_hydrostatic/translate": [],
     "dambreak/apr": [],
     "ditching": [],
+    "wedge": [],
 }
 
 

@@ -1081,11 +1081,13 @@ template <int DIM> void PairRsph::wall_normals()
     for (int i = 0; i < nlocal; i++) {
       if (!wall[type[i]]) continue;
       const double dxw = dx[type[i]][type[i]];
-      // lattice axes: the nearest neighbour, then (3D) the nearest one across it
+      // lattice axes: the nearest neighbour, then (3D) the nearest one across it, among the
+      // particles of its own wall type: a body sliding along a tank wall (a wedge's keel on a
+      // symmetry wall) is nearer to the other lattice than to its own
       double e[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, best = 1e300;
       int jn = -1;
       near(x[i], [&](int j) {
-        if (j == i) return;
+        if (j == i || type[j] != type[i]) return;
         double r2 = 0.0;
         for (int a = 0; a < DIM; a++) r2 += (x[j][a] - x[i][a]) * (x[j][a] - x[i][a]);
         if (r2 < best) best = r2, jn = j;
@@ -1098,7 +1100,7 @@ template <int DIM> void PairRsph::wall_normals()
       } else {
         double bc = 2.0;
         near(x[i], [&](int j) {
-          if (j == i) return;
+          if (j == i || type[j] != type[i]) return;
           double d[3], r2 = 0.0, c = 0.0;
           for (int a = 0; a < 3; a++) d[a] = x[j][a] - x[i][a], r2 += d[a] * d[a];
           if (r2 > 2.25 * dxw * dxw || r2 == 0.0) return;
