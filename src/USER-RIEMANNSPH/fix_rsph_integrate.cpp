@@ -14,10 +14,13 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "output.h"
 #include "pair.h"
 #include "pair_rsph.h"
 #include "update.h"
+#include "write_restart.h"
 
 #include <cmath>
 #include <cstring>
@@ -26,15 +29,28 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using RiemannSPH::StiffenedEOS;
 
+namespace {
+// the fields of the state check, in the order they are tested
+enum { F_X = 1, F_V, F_RHO, F_VOL, F_MASS };
+const char *const field_name[] = {"", "a position (x)", "a velocity (v)", "density (sph/rho)",
+                                  "volume (vfrac)", "mass (rmass)"};
+// two particles closer than this fraction of their spacing count as one point
+constexpr double CLOSE = 1e-6;
+// largest cfl of each scheme (euler, rk2, rk4) in 2D and 3D: the largest measured to give the
+// results of small steps, below the first one that went unstable (doc/src/fix_rsph_integrate.rst)
+constexpr double CFL_MAX[2][3] = {{0.075, 0.45, 0.6}, {0.075, 0.4, 0.5}};
+}    // namespace
+
 /* fix ID group rsph/integrate eos I rho0 c0 gamma p0 [eos ...] [wall I]
        [gravity gx gy gz] [scheme rk4|rk2|euler] [cfl C] [dt adaptive|fixed] [dtmax T]
-       [wallcheck N] */
+       [wallcheck N] [failrestart FILE|none] */
 FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(RK2), cfl(0.375), adaptive(1), dtmax(0.0),
     nmax(0), x0(nullptr), vol0(nullptr), m0(nullptr), mom0(nullptr), kx(nullptr),
     kvol(nullptr), km(nullptr), kmom(nullptr), last_dt_limit(0.0), wallcheck(100), past_walls(0),
     past_warned(0), pair(nullptr)
 {
+  failfile = "rsph_failed.*.restart";
   time_integrate = 1;
   scalar_flag = 1;
   vector_flag = 1;
@@ -71,7 +87,14 @@ FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "fix rsph/integrate: eos c0 must be > 0 (sound speed), got {}", e.c0);
       if (e.gamma < 1.0)
         error->all(FLERR, "fix rsph/integrate: eos gamma must be >= 1, got {}", e.gamma);
-      for (int t = lo; t <= hi; t++) eos_[t] = e, eos_set_[t] = 1;
+      for (int t = lo; t <= hi; t++) {
+        if (eos_set_[t])
+          error->all(FLERR,
+                     "fix rsph/integrate: atom type {} has two 'eos' entries: give each type one "
+                     "(a range such as '1*3' covers several types)",
+                     t);
+        eos_[t] = e, eos_set_[t] = 1;
+      }
       iarg += 6;
     } else if (key == "wall") {
       need(1);
@@ -115,12 +138,26 @@ FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "fix rsph/integrate: wallcheck must be >= 0 (steps; 0: never), got {}",
                    wallcheck);
       iarg += 2;
+    } else if (key == "failrestart") {
+      need(1);
+      failfile = arg[iarg + 1];
+      if (failfile == "none") failfile.clear();
+      iarg += 2;
     } else
       error->all(FLERR,
                  "fix rsph/integrate: unknown keyword '{}' (known: eos, wall, gravity, scheme, "
-                 "cfl, dt, dtmax, wallcheck)",
+                 "cfl, dt, dtmax, wallcheck, failrestart)",
                  key);
   }
+  // above these the run goes unstable (NaN, lost atoms) or, just below that, gives wrong fronts
+  const double *lim = CFL_MAX[domain->dimension == 3 ? 1 : 0];
+  const int k = scheme == RK4 ? 2 : scheme == RK2 ? 1 : 0;
+  if (cfl > lim[k])
+    error->all(FLERR,
+               "fix rsph/integrate: cfl {} is above the stability limit {} of scheme {} in {}D: "
+               "use 'cfl {}' or less (the limits: rk2 {}, rk4 {}, euler {})",
+               cfl, lim[k], k == 2 ? "rk4" : k == 1 ? "rk2" : "euler", domain->dimension, lim[k],
+               lim[1], lim[2], lim[0]);
   if (domain->dimension == 2 && gravity[2] != 0.0)
     error->all(FLERR, "fix rsph/integrate: gravity z component must be 0 in 2D");
 }
@@ -191,40 +228,78 @@ bool FixRsphIntegrate::advected(int i) const
 void FixRsphIntegrate::setup(int /*vflag*/)
 {
   // m = rho V where the mass is not set yet (create_atoms + set), then rho = m/V
-  int bad = 0;
   double *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
-  tagint badtag = 0;
+  // the first fluid atom without a positive density (1), volume (2) or with a density
+  // other than m/V (3: sph/rho or volume set after the mass was fixed)
+  tagint badtag = MAXTAGINT;
+  double badbuf[4] = {0.0, 0.0, 0.0, 0.0};    // what, value, m/V, type
+  auto bad = [&](int i, int what, double val) {
+    if (atom->tag[i] >= badtag) return;
+    badtag = atom->tag[i];
+    badbuf[0] = what, badbuf[1] = val, badbuf[2] = vol[i] > 0.0 ? m[i] / vol[i] : 0.0;
+    badbuf[3] = atom->type[i];
+  };
   for (int i = 0; i < atom->nlocal; i++) {
     // walls get m = rho V too (unused, but consistent with data files)
     if (!integrated(i)) {
       if ((atom->mask[i] & groupbit) && m[i] <= 0.0) m[i] = rho[i] * vol[i];
       continue;
     }
+    if (!(std::isfinite(vol[i]) && vol[i] > 0.0)) {
+      bad(i, 2, vol[i]);
+      continue;
+    }
     if (m[i] <= 0.0) {
-      if (rho[i] <= 0.0 || vol[i] <= 0.0) {
-        bad = 1;
-        badtag = atom->tag[i];
+      if (!(std::isfinite(rho[i]) && rho[i] > 0.0)) {
+        bad(i, 1, rho[i]);
         continue;
       }
       m[i] = rho[i] * vol[i];
-    }
-    if (vol[i] <= 0.0) {
-      bad = 1;
-      badtag = atom->tag[i];
+    } else if (std::fabs(rho[i] - m[i] / vol[i]) > 1e-9 * std::fabs(m[i] / vol[i])) {
+      bad(i, 3, rho[i]);
       continue;
     }
     rho[i] = m[i] / vol[i];
+    // the volume must fit the spacing of pair_coeff: a volume typo otherwise makes every
+    // kernel sum wrong (lambda ~ 0: all free surface) and fails nowhere
+    const double side = pow(vol[i], 1.0 / domain->dimension) / pair->dx[atom->type[i]][atom->type[i]];
+    if (side < 0.5 || side > 2.0) bad(i, 4, vol[i]);
   }
-  int anybad = 0;
-  MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
-  if (anybad) {
-    tagint t = 0;
-    MPI_Allreduce(&badtag, &t, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  tagint first = MAXTAGINT;
+  MPI_Allreduce(&badtag, &first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (first != MAXTAGINT) {
+    double all[4];
+    if (badtag != first) badbuf[0] = badbuf[1] = badbuf[2] = badbuf[3] = 0.0;
+    MPI_Allreduce(badbuf, all, 4, MPI_DOUBLE, MPI_SUM, world);
+    const int what = (int) all[0];
+    if (what == 1)
+      error->all(FLERR,
+                 "fix rsph/integrate: atom {} has density {}: the density of a fluid particle must "
+                 "be finite and > 0: give it 'set ... sph/rho RHO' with RHO > 0 (or a data file) before the run",
+                 first, all[1]);
+    if (what == 2)
+      error->all(FLERR,
+                 "fix rsph/integrate: atom {} has volume {}: the volume of a fluid particle must be "
+                 "finite and > 0: give it 'set ... volume V' with V > 0 (or a data file) before the run",
+                 first, all[1]);
+    if (what == 4) {
+      const int tt = (int) all[3];
+      const double d = pair->dx[tt][tt];
+      error->all(FLERR,
+                 "fix rsph/integrate: atom {} has volume {} but pair_coeff gives its type {} the "
+                 "spacing dx = {} (volume dx^{} = {}): the volume must be about dx^{} ('set ... "
+                 "volume'), or pair_coeff dx the particle spacing",
+                 first, all[1], tt, d, domain->dimension, pow(d, domain->dimension),
+                 domain->dimension);
+    }
+    // the mass is the integrated quantity: a density set after a run would be overwritten
     error->all(FLERR,
-               "fix rsph/integrate: atom {} has no volume or density: give every fluid particle "
-               "'set ... volume V' and 'set ... sph/rho RHO' (or a data file) before the run",
-               t);
+               "fix rsph/integrate: atom {} has density {} but mass/volume {}: its mass was fixed "
+               "by an earlier run or the data file, so 'set ... sph/rho' or 'set ... volume' after "
+               "that would be ignored: set the mass too ('set ... mass M', M = rho V)",
+               first, all[1], all[2]);
   }
+  check_state(true);
   const double limit = cfl_limit_dt();
   if (adaptive) {
     set_timestep(limit);
@@ -254,6 +329,175 @@ double FixRsphIntegrate::cfl_limit_dt()
   MPI_Allreduce(&dtmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
   last_dt_limit = all;
   return all;
+}
+
+// fast pass: a sum of 0*value is NaN exactly where a value is NaN or infinite (a plain,
+// branch-light loop); the densities, volumes and masses of the fluid must stay > 0
+bool FixRsphIntegrate::state_ok() const
+{
+  const int *mask = atom->mask, *type = atom->type;
+  double **x = atom->x, **v = atom->v, *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
+  double z = 0.0, pmin = 1.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    z += 0.0 * (x[i][0] + x[i][1] + x[i][2]) + 0.0 * (v[i][0] + v[i][1] + v[i][2]);
+    if (wall_[type[i]]) continue;
+    z += 0.0 * (rho[i] + vol[i] + m[i]);
+    pmin = MIN(pmin, rho[i]);
+    pmin = MIN(pmin, vol[i]);
+    pmin = MIN(pmin, m[i]);
+  }
+  return z == 0.0 && pmin > 0.0;
+}
+
+// slow pass, only once the fast one failed somewhere: the bad atom of lowest ID
+FixRsphIntegrate::BadState FixRsphIntegrate::find_bad() const
+{
+  const int *mask = atom->mask, *type = atom->type;
+  double **x = atom->x, **v = atom->v, *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
+  tagint mine = MAXTAGINT;
+  int field = 0;
+  double value = 0.0;
+  bigint count = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    int f = 0;
+    double val = 0.0;
+    for (int a = 0; a < 3 && !f; a++) {
+      if (!std::isfinite(x[i][a])) f = F_X, val = x[i][a];
+      else if (!std::isfinite(v[i][a])) f = F_V, val = v[i][a];
+    }
+    if (!f && !wall_[type[i]]) {
+      if (!(std::isfinite(rho[i]) && rho[i] > 0.0)) f = F_RHO, val = rho[i];
+      else if (!(std::isfinite(vol[i]) && vol[i] > 0.0)) f = F_VOL, val = vol[i];
+      else if (!(std::isfinite(m[i]) && m[i] > 0.0)) f = F_MASS, val = m[i];
+    }
+    if (!f) continue;
+    count++;
+    if (atom->tag[i] < mine) mine = atom->tag[i], field = f, value = val;
+  }
+  BadState b;
+  MPI_Allreduce(&mine, &b.tag, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  MPI_Allreduce(&count, &b.count, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  double buf[2] = {0.0, 0.0}, all[2];
+  if (b.tag != MAXTAGINT && mine == b.tag) buf[0] = field, buf[1] = value;
+  MPI_Allreduce(buf, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  b.field = (int) all[0];
+  b.value = all[1];
+  return b;
+}
+
+// the closest pair with a fluid particle closer than CLOSE spacings (the pair style's list:
+// owned and ghost positions as the list saw them); a = b = 0 if none
+void FixRsphIntegrate::close_pair(tagint &a, tagint &b, double &r_dx) const
+{
+  double best = CLOSE;
+  tagint ta = 0, tb = 0;
+  NeighList *list = force->pair->list;
+  const int *type = atom->type;
+  double **x = atom->x;
+  if (list && pair)
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jl = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jl[jj] & NEIGHMASK;
+        if (wall_[type[i]] && wall_[type[j]]) continue;
+        double r2 = 0.0;
+        for (int c = 0; c < 3; c++) r2 += (x[i][c] - x[j][c]) * (x[i][c] - x[j][c]);
+        const double r = sqrt(r2) / pair->dx[type[i]][type[j]];
+        if (r < best) best = r, ta = MIN(atom->tag[i], atom->tag[j]), tb = MAX(atom->tag[i], atom->tag[j]);
+      }
+    }
+  // the closest pair over all ranks: its distance, then its IDs from a rank that has it
+  double all;
+  MPI_Allreduce(&best, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  r_dx = all;
+  a = b = 0;
+  if (all >= CLOSE) return;
+  tagint buf[2] = {best == all ? ta : MAXTAGINT, best == all ? tb : MAXTAGINT}, got[2];
+  MPI_Allreduce(buf, got, 2, MPI_LMP_TAGINT, MPI_MIN, world);
+  a = got[0], b = got[1];
+}
+
+/* a non-finite field or a non-positive density, volume or mass stops the run; in a run the
+   state of the start of the step (finite: it was checked then) is restored and written to a
+   restart file first, so that nothing done up to there is lost */
+void FixRsphIntegrate::check_state(bool at_setup)
+{
+  int bad = state_ok() ? 0 : 1, any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) {
+    if (!at_setup) return;
+    tagint a, b;
+    double r;
+    close_pair(a, b, r);
+    if (a)
+      error->all(FLERR,
+                 "fix rsph/integrate: atoms {} and {} are at the same point ({:.3g} spacings "
+                 "apart): two particles at one point make NaN of every field (0/0 direction): "
+                 "remove one of them (e.g. 'delete_atoms overlap')",
+                 a, b, r);
+    return;
+  }
+  BadState s = find_bad();
+  if (s.tag == MAXTAGINT) return;    // the fast sum overflowed on finite values: nothing is bad
+  const std::string what = fmt::format("atom {} has {} = {}{}", s.tag, field_name[s.field], s.value,
+                                       s.count > 1 ? fmt::format(" ({} atoms have a bad value)", s.count)
+                                                   : std::string());
+  if (at_setup) {
+    tagint a, b;
+    double r;
+    close_pair(a, b, r);
+    error->all(FLERR,
+               "fix rsph/integrate: before the run (step {}) {}{}: every particle needs a finite "
+               "position and velocity, every fluid particle a finite density, volume and mass > 0",
+               update->ntimestep, what,
+               a ? fmt::format("; atoms {} and {} are at the same point", a, b) : std::string());
+  }
+
+  // back to the start of the step: all positions (walls too), the fluid's state, the bodies
+  double **x = atom->x, **v = atom->v, *m = atom->rmass, *vol = atom->vfrac;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int c = 0; c < 3; c++) x[i][c] = x0[i][c];
+    if (!integrated(i)) continue;
+    vol[i] = vol0[i];
+    m[i] = m0[i];
+    for (int c = 0; c < 3; c++) v[i][c] = mom0[i][c] / m[i];
+    update_primitives(i);
+  }
+  for (auto body : bodies) body->place(0.0);
+  comm->forward_comm();
+  tagint a, b;
+  double r;
+  close_pair(a, b, r);
+  const std::string pairnote = a ? fmt::format("; at the step before atoms {} and {} were at the "
+                                               "same point ({:.3g} spacings apart): remove one "
+                                               "of them", a, b, r)
+                                 : std::string();
+  std::string saved = "no restart file written ('failrestart none')";
+  if (!failfile.empty()) {
+    bad = state_ok() ? 0 : 1;
+    MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any) {
+      saved = "no restart file written: the state at the start of the step was bad already "
+              "(changed between steps by another command or fix)";
+    } else {
+      update->ntimestep--;
+      std::string file = failfile;
+      const std::size_t star = file.find('*');
+      if (star != std::string::npos) file.replace(star, 1, fmt::format("{}", update->ntimestep));
+      WriteRestart wr(lmp);
+      wr.multiproc_options(0, 0, nullptr);
+      wr.write(file);
+      saved = fmt::format("wrote restart file {} with the state of step {}, the last one with "
+                          "every field finite (read_restart it to go on, e.g. with a smaller cfl)",
+                          file, update->ntimestep);
+      update->ntimestep++;
+    }
+  }
+  error->all(FLERR, "fix rsph/integrate: at step {} {}{}; {}", update->ntimestep, what, pairnote,
+             saved);
 }
 
 void FixRsphIntegrate::grow(int n)
@@ -374,6 +618,7 @@ void FixRsphIntegrate::final_integrate()
 
 void FixRsphIntegrate::end_of_step()
 {
+  check_state(false);
   if (wallcheck && update->ntimestep % wallcheck == 0) {
     past_walls = pair->count_past_walls();
     if (past_walls != past_warned && past_walls > 0 && comm->me == 0)

@@ -7,6 +7,8 @@
    style inside final_integrate on the same neighbour list. The time step
    follows the acoustic CFL condition dt = cfl * min R_i/(c_i + |v_i|).
    Every N steps it counts the fluid particles past a wall's face and warns.
+   Every step it checks the state (finite x, v; positive rho, V, m): a bad
+   state stops the run after a restart file of the step before is written.
 ------------------------------------------------------------------------- */
 #ifdef FIX_CLASS
 // clang-format off
@@ -53,6 +55,7 @@ class FixRsphIntegrate : public Fix {
   double cfl;
   int adaptive;
   double dtmax;
+  std::string failfile;    // restart file of the last good step when the state goes bad
   std::vector<RiemannSPH::StiffenedEOS> eos_;
   std::vector<int> eos_set_, wall_;
   std::vector<class FixRsphBody *> bodies;    // placed at every stage time
@@ -74,6 +77,18 @@ class FixRsphIntegrate : public Fix {
   void stage_force();
   void update_primitives(int i);
   void set_timestep(double limit);
+
+  // the state check: first (lowest ID) bad atom, its field and value, how many are bad
+  struct BadState {
+    tagint tag;
+    int field;
+    double value;
+    bigint count;
+  };
+  bool state_ok() const;                 // local fast pass, no communication
+  BadState find_bad() const;             // collective
+  void close_pair(tagint &a, tagint &b, double &r_dx) const;    // collective
+  void check_state(bool at_setup);       // collective; an error if the state is bad
 };
 
 }    // namespace LAMMPS_NS

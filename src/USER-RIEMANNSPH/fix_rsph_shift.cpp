@@ -9,6 +9,7 @@
 #include "error.h"
 #include "fix_rsph_integrate.h"
 #include "force.h"
+#include "group.h"
 #include "modify.h"
 #include "pair_rsph.h"
 #include "rsph_wall_normal.h"
@@ -57,6 +58,28 @@ void FixRsphShift::init()
 {
   pair = PairRsph::find(lmp, "fix rsph/shift");
   fint = FixRsphIntegrate::find(lmp, "fix rsph/shift");
+  // only fluid particles are shifted: a wall particle, or one that fix rsph/integrate does not
+  // move, in the group is a mistake in the group (the loop would skip it silently)
+  tagint bad[2] = {MAXTAGINT, MAXTAGINT}, all[2];    // first wall atom, first not integrated
+  const int *mask = atom->mask, *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (fint->is_wall(type[i])) bad[0] = MIN(bad[0], atom->tag[i]);
+    else if (!(mask[i] & fint->groupbit)) bad[1] = MIN(bad[1], atom->tag[i]);
+  }
+  MPI_Allreduce(bad, all, 2, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (all[0] != MAXTAGINT)
+    error->all(FLERR,
+               "fix rsph/shift: group {} holds wall particles (atom {}, of a type given to 'wall' "
+               "in fix rsph/integrate): shift only the fluid, e.g. 'group water type 1' and "
+               "'fix ID water rsph/shift'",
+               group->names[igroup], all[0]);
+  if (all[1] != MAXTAGINT)
+    error->all(FLERR,
+               "fix rsph/shift: group {} holds atom {}, which is not in the group of fix "
+               "rsph/integrate ({}) and does not move: shift only particles that fix "
+               "rsph/integrate integrates",
+               group->names[igroup], all[1], group->names[fint->igroup]);
 }
 
 void FixRsphShift::transport_velocity()

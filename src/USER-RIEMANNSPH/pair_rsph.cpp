@@ -155,8 +155,16 @@ void PairRsph::settings(int narg, char **arg)
     if (strcmp(arg[iarg], "support") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rsph support", error);
       support = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (support <= 1.0)
-        error->all(FLERR, "pair_style rsph: support (kernel radius R/dx) must be > 1, got {}",
+      // measured (doc/src/pair_rsph.rst): below 2 a disordered particle set loses neighbours
+      // and goes to negative densities; above 12 the kernel reaches through walls of the usual
+      // thickness (negative densities at a dam break's wall corner at 20)
+      if (support < 2.0 || support > 12.0)
+        error->all(FLERR,
+                   "pair_style rsph: support {} is outside [2, 12] (the kernel radius R in "
+                   "particle spacings; default 4 in 2D, 3 in 3D): below 2 too few neighbours "
+                   "keep a disordered particle set stable, above 12 the kernel reaches through "
+                   "walls and the run loses its densities; use 'support 4' in 2D or 'support 3' "
+                   "in 3D",
                    support);
     } else if (strcmp(arg[iarg], "limiter") == 0) {
       static const Limiter by_word[] = {Limiter::MINMOD, Limiter::VANLEER, Limiter::NONE,
