@@ -229,9 +229,14 @@ void FixRsphIntegrate::setup(int /*vflag*/)
 {
   // m = rho V where the mass is not set yet (create_atoms + set), then rho = m/V
   double *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
-  // the first fluid atom without a positive density (1), volume (2) or with a density
-  // other than m/V (3: sph/rho or volume set after the mass was fixed)
+  // the first fluid atom without a positive density (1) or volume (2), or whose volume does
+  // not fit its spacing (4)
   tagint badtag = MAXTAGINT;
+  // and the first (and count) with a density other than m/V: sph/rho or volume set after the
+  // mass was fixed by a run or a data file, which m/V overwrites
+  tagint resettag = MAXTAGINT;
+  double resetbuf[2] = {0.0, 0.0};    // rho, m/V
+  bigint nreset = 0;
   double badbuf[4] = {0.0, 0.0, 0.0, 0.0};    // what, value, m/V, type
   auto bad = [&](int i, int what, double val) {
     if (atom->tag[i] >= badtag) return;
@@ -256,8 +261,8 @@ void FixRsphIntegrate::setup(int /*vflag*/)
       }
       m[i] = rho[i] * vol[i];
     } else if (std::fabs(rho[i] - m[i] / vol[i]) > 1e-9 * std::fabs(m[i] / vol[i])) {
-      bad(i, 3, rho[i]);
-      continue;
+      nreset++;
+      if (atom->tag[i] < resettag) resettag = atom->tag[i], resetbuf[0] = rho[i], resetbuf[1] = m[i] / vol[i];
     }
     rho[i] = m[i] / vol[i];
     // the volume must fit the spacing of pair_coeff: a volume typo otherwise makes every
@@ -292,12 +297,22 @@ void FixRsphIntegrate::setup(int /*vflag*/)
                  first, all[1], tt, d, domain->dimension, pow(d, domain->dimension),
                  domain->dimension);
     }
-    // the mass is the integrated quantity: a density set after a run would be overwritten
-    error->all(FLERR,
-               "fix rsph/integrate: atom {} has density {} but mass/volume {}: its mass was fixed "
-               "by an earlier run or the data file, so 'set ... sph/rho' or 'set ... volume' after "
-               "that would be ignored: set the mass too ('set ... mass M', M = rho V)",
-               first, all[1], all[2]);
+  }
+  bigint nall = 0;
+  MPI_Allreduce(&nreset, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall) {    // a warning: a run may set them on purpose and rely on m/V (as before)
+    tagint t;
+    MPI_Allreduce(&resettag, &t, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+    double all[2];
+    if (resettag != t) resetbuf[0] = resetbuf[1] = 0.0;
+    MPI_Allreduce(resetbuf, all, 2, MPI_DOUBLE, MPI_SUM, world);
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "fix rsph/integrate: atom {} has density {} but mass/volume {} ({} fluid atoms "
+                     "differ): the mass is the integrated quantity, fixed by an earlier run or the "
+                     "data file, so the density is reset to m/V; to change the density set the "
+                     "mass too ('set ... mass M', M = rho V)",
+                     t, all[0], all[1], nall);
   }
   check_state(true);
   const double limit = cfl_limit_dt();
@@ -406,7 +421,9 @@ void FixRsphIntegrate::close_pair(tagint &a, tagint &b, double &r_dx) const
         double r2 = 0.0;
         for (int c = 0; c < 3; c++) r2 += (x[i][c] - x[j][c]) * (x[i][c] - x[j][c]);
         const double r = sqrt(r2) / pair->dx[type[i]][type[j]];
-        if (r < best) best = r, ta = MIN(atom->tag[i], atom->tag[j]), tb = MAX(atom->tag[i], atom->tag[j]);
+        const tagint lo = MIN(atom->tag[i], atom->tag[j]), hi = MAX(atom->tag[i], atom->tag[j]);
+        if (r < best || (r == best && r < CLOSE && (lo < ta || (lo == ta && hi < tb))))
+          best = r, ta = lo, tb = hi;
       }
     }
   // the closest pair over all ranks: its distance, then its IDs from a rank that has it
@@ -415,9 +432,11 @@ void FixRsphIntegrate::close_pair(tagint &a, tagint &b, double &r_dx) const
   r_dx = all;
   a = b = 0;
   if (all >= CLOSE) return;
-  tagint buf[2] = {best == all ? ta : MAXTAGINT, best == all ? tb : MAXTAGINT}, got[2];
-  MPI_Allreduce(buf, got, 2, MPI_LMP_TAGINT, MPI_MIN, world);
-  a = got[0], b = got[1];
+  // of the pairs at that distance (a duplicated region has many at 0) the one of lowest first ID
+  tagint mine = best == all ? ta : MAXTAGINT;
+  MPI_Allreduce(&mine, &a, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  mine = (best == all && ta == a) ? tb : MAXTAGINT;
+  MPI_Allreduce(&mine, &b, 1, MPI_LMP_TAGINT, MPI_MIN, world);
 }
 
 /* a non-finite field or a non-positive density, volume or mass stops the run; in a run the

@@ -234,9 +234,18 @@ def test_volume_that_does_not_fit_the_spacing(tmp_path):
     assert "atom 1 has volume 1e-06 but pair_coeff gives its type 1 the spacing dx = 0.01" in msg
 
 
-def test_density_set_after_the_mass_was_fixed(tmp_path):
-    msg = full_error_of(tmp_path, PAIR + FIX + "\nrun 1\nset group all sph/rho 1100\nrun 1\n")
-    assert "atom 1 has density 1100 but mass/volume 1000" in msg and "set ... mass" in msg
+def test_density_set_after_the_mass_was_fixed_warns(tmp_path):
+    log = tmp_path / "log.warn"
+    L = open_lammps(log=str(log))
+    try:
+        L.commands_string(SETUP + PAIR + FIX + "\nrun 1\nset group all sph/rho 1100\nrun 0\n")
+        rho = state(L)["rho"]
+    finally:
+        L.close()
+    text = " ".join(log.read_text().split())
+    assert "WARNING: fix rsph/integrate: atom 1 has density 1100 but mass/volume" in text
+    assert "(16 fluid atoms differ)" in text and "set ... mass" in text
+    assert np.all(np.abs(rho - 1000) < 5)     # the mass wins, as the warning says
 
 
 def test_two_particles_at_one_point(tmp_path):
