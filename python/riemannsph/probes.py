@@ -5,7 +5,8 @@ import numpy as np
 
 def read_probes(path):
     """A probe file: '# time p1 p2 ...' header lines, then rows. Returns (t, P[n_t, n_columns])
-    with every column after the time (point values, then sensors, filtered, pstar as written)."""
+    with every column after the time (point values, then sensors, filtered, pstar, pbody as
+    written)."""
     data = np.loadtxt(path, comments="#", ndmin=2)
     return data[:, 0], data[:, 1:]
 
@@ -14,7 +15,9 @@ def read_probe_columns(path):
     """A probe file of fix rsph/probe by its header: dict with 't', 'names' (the probes of the
     '# probes (...):' line, as text: s, '(s,w)' in 3D, '(x,y[,z])' for free points) and one
     array [n_t, n_probes] per block of the '# time' line: 'p' (point values), and where written
-    'sensor', 'filtered', 'pstar' (the wall pressure p* of pair rsph)."""
+    'sensor', 'filtered', 'pstar' (the wall pressure p* of pair rsph), 'pbody' (the normal stress
+    the body feels, from the forces on its wall particles: its face integral is fix rsph/body's
+    force along the normal)."""
     names, cols = None, None
     with open(path) as f:
         for line in f:

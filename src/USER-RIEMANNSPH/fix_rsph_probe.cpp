@@ -11,6 +11,7 @@
 #include "fix_rsph_body.h"
 #include "fix_rsph_integrate.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "pair_rsph.h"
 #include "rsph_kernel.h"
@@ -26,13 +27,14 @@ using namespace RiemannSPH;
 /* fix ID group rsph/probe [body BODY] edge x y z tangent tx ty tz normal nx ny nz
        length L [width W] probes N s1 ... sN (2D) | probes N s1 w1 ... sN wN (3D)
        | probes row s0 s1 ds [w] [row ...] (probes may repeat) [diameter D] [pstar yes|no]
-       [every N | rate HZ] [filter HZ] file NAME
+       [pbody yes|no] [depth D] [every N | rate HZ] [filter HZ] file NAME
    fix ID group rsph/probe [body BODY] points N x1 y1 [z1] ... [every N | rate HZ] [filter HZ]
        file NAME */
 FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), body(nullptr), fint(nullptr), pair(nullptr), length(0.0), width(0.0),
-    diameter(0.0), nprobe(0), nsub(1), every_steps(1), free_points(0), want_pstar(0), rate(0.0),
-    filter_rate(0.0), next_sample(0.0), fp(nullptr)
+    diameter(0.0), nprobe(0), nsub(1), every_steps(1), free_points(0), want_pstar(0), want_pbody(0),
+    rate(0.0), filter_rate(0.0), next_sample(0.0), depth(0.0), pwindow(0.0), nmax_atom(0),
+    fnormal(nullptr), fp(nullptr)
 {
   const int dim = domain->dimension;
   for (int a = 0; a < 3; a++) origin[a] = tangent[a] = normal[a] = binormal[a] = 0.0;
@@ -121,6 +123,15 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       want_pstar = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (key == "pbody") {
+      need(1);
+      want_pbody = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (key == "depth") {
+      need(1);
+      depth = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (depth <= 0.0) error->all(FLERR, "fix rsph/probe: depth must be > 0 (into the wall)");
+      iarg += 2;
     } else if (key == "diameter") {
       need(1);
       diameter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -148,7 +159,8 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
     } else
       error->all(FLERR,
                  "fix rsph/probe: unknown keyword '{}' (known: body, edge, tangent, normal, "
-                 "length, width, probes, points, diameter, pstar, every, rate, filter, file)",
+                 "length, width, probes, points, diameter, pstar, pbody, depth, every, rate, filter, "
+                 "file)",
                  key);
   }
   if (filename.empty()) error->all(FLERR, "fix rsph/probe needs 'file NAME'");
@@ -164,6 +176,9 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
     if (want_pstar)
       error->all(FLERR, "fix rsph/probe: the wall pressure (pstar) is read on a face: drop 'pstar' "
                  "with 'points'");
+    if (want_pbody || depth > 0.0)
+      error->all(FLERR, "fix rsph/probe: the body's stress (pbody, depth) is read on a face: drop "
+                 "'pbody' and 'depth' with 'points'");
     nprobe = free_xyz.size() / 3;
     init_vectors();
     return;
@@ -173,6 +188,9 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix rsph/probe needs edge, tangent, normal, length and probes (and body BODY "
                "for a face that moves with a fix rsph/body), or free points 'points N x y ...'");
   if (dim == 3 && width <= 0.0) error->all(FLERR, "fix rsph/probe: 3D needs 'width W' of the face");
+  if (depth > 0.0 && !want_pbody)
+    error->all(FLERR, "fix rsph/probe: 'depth' selects the wall particles of 'pbody yes': add it or "
+               "drop 'depth'");
   auto unit = [&](double *v, const char *what) {
     const double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (n == 0.0) error->all(FLERR, "fix rsph/probe: {} must not be zero", what);
@@ -196,11 +214,17 @@ FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
   init_vectors();
 }
 
-// global vector: per probe the sensor (or point) value, then with pstar the wall pressures
+// global vector: per probe the sensor (or point) value, then with pstar the wall pressures, then
+// with pbody the body's stress; with pbody also a per-atom vector
 void FixRsphProbe::init_vectors()
 {
   vector_flag = 1;
-  size_vector = want_pstar ? 2 * nprobe : nprobe;
+  size_vector = nprobe * (1 + want_pstar + want_pbody);
+  if (want_pbody) {
+    peratom_flag = 1;
+    size_peratom_cols = 0;
+    peratom_freq = 1;
+  }
   global_freq = 1;
   extvector = 0;
   nevery = 1;
@@ -208,16 +232,18 @@ void FixRsphProbe::init_vectors()
   sensor.assign(nprobe, 0.0);
   filtered.assign(nprobe, 0.0);
   pstar.assign(nprobe, 0.0);
+  pbody.assign(nprobe, 0.0);
 }
 
 FixRsphProbe::~FixRsphProbe()
 {
   if (fp) fclose(fp);
+  memory->destroy(fnormal);
 }
 
 int FixRsphProbe::setmask()
 {
-  return END_OF_STEP;
+  return END_OF_STEP | (want_pbody ? POST_FORCE : 0);
 }
 
 void FixRsphProbe::init()
@@ -240,6 +266,31 @@ void FixRsphProbe::init()
     error->warning(FLERR, "fix rsph/probe: sensor diameter {} is smaller than the particle spacing "
                    "{}: the sensor average is close to the point value", diameter, dxmin);
   nsub = diameter > 0.0 ? MAX(5, (int) ceil(diameter / (0.25 * dxmin))) : 1;
+  if (want_pbody) {
+    // a wall particle deeper than the kernel radius of its pairs with the fluid meets no fluid
+    // across the face
+    rwall.assign(atom->ntypes + 1, 0.0);
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (fint->is_wall(t))
+        for (int j = 1; j <= atom->ntypes; j++)
+          if (!fint->is_wall(j)) rwall[t] = MAX(rwall[t], pair->cut[t][j]);
+    // the window: the sensor, but at least two wall spacings (see body_stress)
+    double dxw = 0.0, all = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (fint->is_wall(atom->type[i]) && (atom->mask[i] & groupbit) &&
+          (!body || (atom->mask[i] & body->groupbit)))
+        dxw = MAX(dxw, pair->dx[atom->type[i]][atom->type[i]]);
+    MPI_Allreduce(&dxw, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    if (all == 0.0)
+      error->all(FLERR, "fix rsph/probe: pbody reads the forces on wall particles, but the group{} "
+                 "holds none: use a group with the wall", body ? " and the body" : "");
+    pwindow = MAX(diameter, 2.0 * all);
+    if (pwindow > length || (domain->dimension == 3 && pwindow > width))
+      error->all(FLERR, "fix rsph/probe: the pbody window {:.6g} (the larger of the sensor diameter "
+                 "and two wall spacings) is wider than the face ({:.6g}{}): give a face at least "
+                 "that long (and wide), or a smaller diameter", pwindow, length,
+                 domain->dimension == 3 ? fmt::format(" x {:.6g}", width) : "");
+  }
   if (comm->me == 0 && !fp) {
     fp = fopen(filename.c_str(), "w");
     if (!fp) error->one(FLERR, "fix rsph/probe: cannot open file {}", filename);
@@ -262,6 +313,14 @@ void FixRsphProbe::init()
       if (want_pstar)
         fprintf(fp, "# pstarK: wall pressure p* of pair rsph at face point K (its force evaluation at "
                 "the start of the step)\n");
+      if (want_pbody) {
+        fprintf(fp, "# pbodyK: normal stress on the body at face point K: the forces of the force "
+                "evaluation at the start of the step on the wall particles within ");
+        if (depth > 0.0) fprintf(fp, "%g", depth);
+        else fprintf(fp, "a kernel radius");
+        fprintf(fp, " of the face, into the wall, averaged over a window %g wide%s\n", pwindow,
+                dim == 3 ? " (a square)" : "");
+      }
       fprintf(fp, "# probes (s%s):", dim == 3 ? ", w" : "");
       for (int k = 0; k < nprobe; k++) {
         if (dim == 3) fprintf(fp, " (%g,%g)", spos[k], wpos[k]);
@@ -276,6 +335,8 @@ void FixRsphProbe::init()
       for (int k = 0; k < nprobe; k++) fprintf(fp, " filtered%d", k + 1);
     if (want_pstar)
       for (int k = 0; k < nprobe; k++) fprintf(fp, " pstar%d", k + 1);
+    if (want_pbody)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " pbody%d", k + 1);
     fprintf(fp, "\n");
   }
 }
@@ -288,6 +349,7 @@ void FixRsphProbe::setup(int)
   check_face();
   const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
   if (rate > 0.0 && next_sample <= 0.0) next_sample = time;
+  if (want_pbody) body_stress(true);    // the forces of the setup's force evaluation
   sample(time);
 }
 
@@ -443,20 +505,35 @@ void FixRsphProbe::sample(double time)
       for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", filtered[k]);
     if (want_pstar)
       for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", pstar[k]);
+    if (want_pbody)
+      for (int k = 0; k < nprobe; k++) fprintf(fp, " %.8g", pbody[k]);
     fprintf(fp, "\n");
     fflush(fp);
   }
 }
 
+// this step is sampled (end_of_step and post_force agree: the time of the step is the same in
+// both, a new dt set in between by fix rsph/integrate comes with update->update_time())
+bool FixRsphProbe::due(double time) const
+{
+  if (rate > 0.0) return time + 1e-12 / rate >= next_sample;
+  return update->ntimestep % every_steps == 0;
+}
+
+// the forces of LAMMPS's own force evaluation of the step (Runge-Kutta stage 1, the forces fix
+// rsph/body sums; fix rsph/integrate's later stages overwrite them before end_of_step)
+void FixRsphProbe::post_force(int)
+{
+  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  body_stress(due(time));
+}
+
 void FixRsphProbe::end_of_step()
 {
   const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-  if (rate > 0.0) {
-    if (time + 1e-12 / rate < next_sample) return;
+  if (!due(time)) return;
+  if (rate > 0.0)
     while (next_sample <= time + 1e-12 / rate) next_sample += 1.0 / rate;
-  } else if (update->ntimestep % every_steps) {
-    return;
-  }
   sample(time);
 }
 
@@ -500,9 +577,79 @@ void FixRsphProbe::wall_pressure(const std::vector<double> &xyz, int per)
   for (int k = 0; k < nprobe; k++) pstar[k] = all[2 * k + 1] > 0.0 ? all[2 * k] / all[2 * k + 1] : 0.0;
 }
 
-// latest sensor value (point value without a sensor diameter), then with pstar the wall pressures
+/* the normal stress the body feels at each face probe. The wall particles of the face: those of
+   the group (and of the body) whose centre lies under the face (0 <= s <= L, |w| <= W/2) and
+   within the depth (the kernel radius of their pairs with the fluid, or 'depth') into the wall.
+   Each carries its force's component into the wall, F_n = -f.n, over its face cell (dx_w along
+   s, and along w in 3D, clipped to the face), and the probe at s reads the mean of that
+   force density over a window [s - h, s + h] (a square in 3D), folded back into the face at its
+   ends (the mirror images of the window): the window's weights of a particle then integrate
+   over the face to 1 exactly, so that the face integral of pbody is sum F_n, whatever the
+   ends. The window is the sensor diameter, but at least two wall spacings: a narrower one reads
+   the forces of single wall columns, which alternate with where the fluid particles sit.
+   Per atom: F_n / dx_w^(d-1), 0 for every other atom. MPI: the owned atoms, then a sum. */
+void FixRsphProbe::body_stress(bool spread)
+{
+  if (atom->nmax > nmax_atom) {
+    memory->destroy(fnormal);
+    nmax_atom = atom->nmax;
+    memory->create(fnormal, nmax_atom, "rsph/probe:fnormal");
+    vector_atom = fnormal;
+  }
+  const int dim = domain->dimension;
+  double disp[3] = {0.0, 0.0, 0.0}, c0[3];
+  if (body) body->displacement(disp);
+  for (int a = 0; a < 3; a++) c0[a] = origin[a] + disp[a];
+  const double h = 0.5 * pwindow, hw = 0.5 * width, L = length;
+  // overlap of the cell [a0, a1] with the window at u and its mirror images about lo and hi
+  auto folded = [h](double a0, double a1, double u, double lo, double hi) {
+    auto ov = [&](double c) { return MAX(0.0, MIN(a1, c + h) - MAX(a0, c - h)); };
+    return ov(u) + (u < lo + h ? ov(2.0 * lo - u) : 0.0) + (u > hi - h ? ov(2.0 * hi - u) : 0.0);
+  };
+  std::vector<double> loc(nprobe, 0.0);
+  double **x = atom->x, **f = atom->f;
+  const int *type = atom->type, *mask = atom->mask;
+  const int bodybit = body ? body->groupbit : 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    fnormal[i] = 0.0;
+    const int t = type[i];
+    if (!fint->is_wall(t) || !(mask[i] & groupbit) || (body && !(mask[i] & bodybit))) continue;
+    double s = 0.0, w = 0.0, d = 0.0;
+    for (int a = 0; a < dim; a++) {
+      const double r = x[i][a] - c0[a];
+      s += r * tangent[a], w += r * binormal[a], d -= r * normal[a];
+    }
+    if (s < 0.0 || s > L || d <= 0.0 || d > (depth > 0.0 ? depth : rwall[t])) continue;
+    if (dim == 3 && fabs(w) > hw) continue;
+    const double dxw = pair->dx[t][t];
+    double Fn = 0.0;
+    for (int a = 0; a < dim; a++) Fn -= f[i][a] * normal[a];
+    fnormal[i] = dim == 3 ? Fn / (dxw * dxw) : Fn / dxw;
+    if (!spread) continue;
+    const double s0 = MAX(0.0, s - 0.5 * dxw), s1 = MIN(L, s + 0.5 * dxw);
+    const double w0 = MAX(-hw, w - 0.5 * dxw), w1 = MIN(hw, w + 0.5 * dxw);
+    for (int k = 0; k < nprobe; k++) {
+      if (fabs(spos[k] - s) >= h + dxw && spos[k] >= h && spos[k] <= L - h) continue;
+      double wk = folded(s0, s1, spos[k], 0.0, L) / ((s1 - s0) * pwindow);
+      if (wk == 0.0) continue;
+      if (dim == 3) wk *= folded(w0, w1, wpos[k], -hw, hw) / ((w1 - w0) * pwindow);
+      loc[k] += Fn * wk;
+    }
+  }
+  if (spread) MPI_Allreduce(loc.data(), pbody.data(), nprobe, MPI_DOUBLE, MPI_SUM, world);
+}
+
+// latest sensor value (point value without a sensor diameter), then with pstar the wall
+// pressures, then with pbody the body's stress
 double FixRsphProbe::compute_vector(int n)
 {
-  if (n >= nprobe) return pstar[n - nprobe];
-  return diameter > 0.0 ? sensor[n] : point[n];
+  const int block = n / nprobe, k = n % nprobe;
+  if (block == 0) return diameter > 0.0 ? sensor[k] : point[k];
+  if (block == 1 && want_pstar) return pstar[k];
+  return pbody[k];
+}
+
+double FixRsphProbe::memory_usage()
+{
+  return (double) nmax_atom * sizeof(double);
 }

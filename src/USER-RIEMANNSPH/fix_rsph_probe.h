@@ -14,9 +14,14 @@
    averaged over the sensor (segment in 2D, disc in 3D) of a face probe.
    With pstar, a face probe also reads the wall pressure p* of pair rsph
    (its wall Riemann problem) at the face point, from the wall particles of
-   the group. Samples are taken every N steps or at a given rate, optionally
-   also through a trailing moving average of a target rate, and written to
-   a file: time, then per probe point [sensor] [filtered] [pstar].
+   the group. With pbody, a face probe also reads the normal stress the body
+   feels: the forces of the step's first force evaluation (the one fix
+   rsph/body sums) on the wall particles under the face, their components
+   into the wall spread along the face over a window, so that the face
+   integral of pbody is their sum; per atom, that force per face area.
+   Samples are taken every N steps or at a given rate, optionally also
+   through a trailing moving average of a target rate, and written to a
+   file: time, then per probe point [sensor] [filtered] [pstar] [pbody].
 ------------------------------------------------------------------------- */
 #ifdef FIX_CLASS
 // clang-format off
@@ -42,8 +47,10 @@ class FixRsphProbe : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void post_force(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
+  double memory_usage() override;
 
  private:
   std::string bodyid, filename;
@@ -53,9 +60,14 @@ class FixRsphProbe : public Fix {
   double origin[3], tangent[3], normal[3], binormal[3], length, width, diameter;
   std::vector<double> spos, wpos;    // probe coordinates along (and across) the face
   std::vector<double> free_xyz;      // or: free points, 3 per probe (at the first run)
-  int nprobe, nsub, every_steps, free_points, want_pstar;
+  int nprobe, nsub, every_steps, free_points, want_pstar, want_pbody;
   double rate, filter_rate, next_sample;
-  std::vector<double> point, sensor, filtered, pstar;    // latest values per probe
+  double depth, pwindow;    // pbody: wall particles within depth of the face (0: the kernel
+                           // radius of their pairs), spread over a window of this width
+  std::vector<double> rwall;    // per type: the largest kernel radius of its pairs with fluid
+  std::vector<double> point, sensor, filtered, pstar, pbody;    // latest values per probe
+  int nmax_atom;
+  double *fnormal;    // per atom: normal force per face area of the face's wall particles
   std::deque<std::pair<double, std::vector<double>>> window;
   FILE *fp;
 
@@ -64,6 +76,8 @@ class FixRsphProbe : public Fix {
   void check_face();
   void wall_pressure(const std::vector<double> &xyz, int per);
   void init_vectors();
+  bool due(double time) const;
+  void body_stress(bool spread);
 };
 
 }    // namespace LAMMPS_NS
