@@ -22,6 +22,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from riemannsph import theory  # noqa: E402
 from riemannsph.checks import Check, finish  # noqa: E402
+from riemannsph.probes import read_probe_columns  # noqa: E402
 from riemannsph.scenes import WedgeScene  # noqa: E402
 
 B, V, RHO = 0.1, 1.0, 1000.0
@@ -36,9 +37,9 @@ def analyse(sc, out):
     rate of the force needs no origin."""
     f = np.loadtxt(out / "force.dat", ndmin=2)
     tf, F = f[:, 0], (2.0 if sc.half else 1.0) * f[:, 2]          # the whole wedge
-    d = np.loadtxt(out / "probes.dat", comments="#", ndmin=2)
-    n = len(sc.probes)
-    tp, P = d[:, 0], d[:, 1:1 + n]
+    rec = read_probe_columns(out / "probes.dat")
+    tp, P = rec["t"], rec["p"]
+    Pb = rec.get("pbody")
     xs = np.array(sc.probes) * math.cos(math.radians(sc.beta))
     lo, hi = WINDOW[0] * sc.t_end, WINDOW[1] * sc.t_end
     wf, w = (tf > lo) & (tf < hi), (tp > lo) & (tp < hi)
@@ -51,7 +52,18 @@ def analyse(sc, out):
     g = theory.wagner_gamma(sc.beta)
     slope_mlm = theory.mlm_wedge_force(RHO, sc.V, 1.0, sc.beta)
     q = 0.5 * RHO * sc.V ** 2
-    return dict(beta=sc.beta, bdx=round(B / sc.dx), dx=sc.dx, c0=sc.c0, t_end=sc.t_end, half=sc.half, t0=t0,
+    # the face integrals of the fluid pressure and of the stress the body feels, over the body force
+    ds = sc.probes[1] - sc.probes[0]
+    Fy = np.interp(tp, tf, F) / (2.0 if sc.half else 1.0)
+    cb = math.cos(math.radians(sc.beta))
+    integ = lambda A: np.trapezoid(A, dx=ds, axis=1) * cb
+    ratio = lambda A: float(np.sum(integ(A)[w]) / np.sum(Fy[w]))
+    extra = {}
+    if Pb is not None:
+        ib = np.argmax(Pb, axis=1)
+        extra = dict(cp_max_body=float(np.mean(Pb[np.arange(len(tp)), ib][w]) / q),
+                     pbody_force_ratio=ratio(Pb))
+    return dict(**extra, probe_force_ratio=ratio(P), beta=sc.beta, bdx=round(B / sc.dx), dx=sc.dx, c0=sc.c0, t_end=sc.t_end, half=sc.half, t0=t0,
                 contact_lead_dx=(t_geom - t0) * sc.V / sc.dx,
                 force_slope_ratio=slope / slope_mlm,
                 force_slope_wagner_ratio=slope / theory.wagner_wedge_force(RHO, sc.V, 1.0, sc.beta),
@@ -82,18 +94,21 @@ def plot(cases, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4))
     for sc, r in cases:
         out = Path(sc.out)
         t0 = r["t0"]
         f = np.loadtxt(out / "force.dat", ndmin=2)
         tt = f[:, 0] - t0
         ax[0].plot(tt / sc.t_end, (2 if sc.half else 1) * f[:, 2] / (RHO * V ** 3 * sc.t_end), label=f"rsph {sc.beta:g} deg, B/dx {r['bdx']}")
-        d = np.loadtxt(out / "probes.dat", comments="#", ndmin=2)
-        k = np.argmin(np.abs(d[:, 0] - t0 - 0.7 * sc.t_end))
-        c = theory.wagner_half_width(V, d[k, 0] - t0, sc.beta)
+        rec = read_probe_columns(out / "probes.dat")
+        k = np.argmin(np.abs(rec["t"] - t0 - 0.7 * sc.t_end))
+        c = theory.wagner_half_width(V, rec["t"][k] - t0, sc.beta)
         xs = np.array(sc.probes) * math.cos(math.radians(sc.beta))
-        ax[1].plot(xs / c, d[k, 1:1 + len(sc.probes)] / (0.5 * RHO * V * V), label=f"rsph {sc.beta:g} deg, B/dx {r['bdx']}")
+        line, = ax[1].plot(xs / c, rec["p"][k] / (0.5 * RHO * V * V), label=f"fluid p, {sc.beta:g} deg, B/dx {r['bdx']}")
+        if "pbody" in rec:
+            ax[1].plot(xs / c, rec["pbody"][k] / (0.5 * RHO * V * V), "-.", color=line.get_color(),
+                       label=f"p_body, {sc.beta:g} deg, B/dx {r['bdx']}")
     for beta in sorted({sc.beta for sc, _ in cases}):
         sc = next(s for s, _ in cases if s.beta == beta)
         tt = np.linspace(0, sc.t_end, 50)
@@ -102,6 +117,12 @@ def plot(cases, path):
         q = np.linspace(0, 0.995, 200)
         ax[1].plot(q, theory.wagner_cp(q, 1.0, beta), "k:", lw=1)
         ax[1].plot(q, theory.mlm_wedge_cp(q, 1.0, beta), "k--", lw=1)
+    for beta, mark in zip(sorted({sc.beta for sc, _ in cases}), "os^v"):
+        rs = sorted((r for sc, r in cases if sc.beta == beta), key=lambda r: r["wall"])
+        wall = [r["wall"] for r in rs]
+        ax[2].loglog(wall, [abs(r["force_slope_ratio"] - 1) for r in rs], mark + "-", label=f"force rate, {beta:g} deg")
+        ax[2].loglog(wall, [abs(r["half_width_ratio"] - 1) for r in rs], mark + "--", label=f"half-width, {beta:g} deg")
+    ax[2].set(xlabel="run time (s, 1 core)", ylabel="relative error", title="error against run time (B/dx 50, 100, ...)")
     ax[0].set(xlabel="t / t_end", ylabel="F / (rho V^3 t_end)", title="force (-- MLM, : Wagner)")
     ax[1].set(xlabel="x / c_Wagner", ylabel="C_p = 2p/(rho V^2)", title="face pressure at 0.7 t_end", ylim=(0, None))
     for a in ax:
@@ -124,17 +145,19 @@ def main(argv=None):
         for bdx in a.bdx:
             cases.append(run_case(beta, bdx, out / f"beta{beta:g}_bdx{bdx}", reuse=a.reuse))
     print(f"{'beta':>5} {'B/dx':>5} {'dF/dt:MLM':>9} {'dF/dt:W':>7} {'c:c_W':>6} {'c:c_W geo':>9} {'lead/dx':>7} "
-          f"{'Cp_max':>6} {'Wagner':>6} {'x_pk/c':>6} {'inside':>6} {'run s':>6} {'p-steps/s':>9}")
+          f"{'Cp_max':>6} {'body':>6} {'Wagner':>6} {'∫p/F':>5} {'∫pb/F':>5} {'inside':>6} {'run s':>6} {'p-steps/s':>9}")
     rows, checks = [], []
     for sc, r in cases:
         row = {k: r[k] for k in ("beta", "bdx", "half", "force_slope_ratio", "force_slope_wagner_ratio",
                                  "half_width_ratio", "half_width_ratio_geom", "contact_lead_dx", "root_speed_ratio",
-                                 "cp_max", "cp_max_wagner", "cp_max_x_over_c", "inside", "wall",
+                                 "cp_max", "cp_max_wagner", "cp_max_x_over_c", "inside", "wall", "probe_force_ratio",
                                  "particle_steps_per_s", "natoms", "steps")}
+        row.update({k: r.get(k, float("nan")) for k in ("cp_max_body", "pbody_force_ratio")})
         rows.append(row)
         print(f"{row['beta']:5g} {row['bdx']:5d} {row['force_slope_ratio']:9.3f} {row['force_slope_wagner_ratio']:7.3f} "
               f"{row['half_width_ratio']:6.3f} {row['half_width_ratio_geom']:9.3f} {row['contact_lead_dx']:7.2f} "
-              f"{row['cp_max']:6.1f} {row['cp_max_wagner']:6.1f} {row['cp_max_x_over_c']:6.3f} {row['inside']:6d} "
+              f"{row['cp_max']:6.1f} {row['cp_max_body']:6.1f} {row['cp_max_wagner']:6.1f} {row['probe_force_ratio']:5.2f} "
+              f"{row['pbody_force_ratio']:5.2f} {row['inside']:6d} "
               f"{row['wall']:6.0f} {row['particle_steps_per_s']:9.3g}")
         common = dict(wall_s=r["wall"], particles=r["natoms"], steps=r["steps"])
         name = f"{r['beta']:g}deg B/dx={r['bdx']}"

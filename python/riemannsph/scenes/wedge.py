@@ -36,6 +36,8 @@ class WedgeScene(PlateScene):
     #                                 [] : a row every probe_ds over the whole face
     probes_left: list = field(default_factory=list)   # left face (whole wedge only)
     force_every: int = 1
+    pbody: bool = True              # probes also write the normal stress the wedge feels (fix
+    #                                 rsph/probe pbody: its face integral is the body's force)
     out: str = "out/wedge"
 
     def __post_init__(self):
@@ -102,6 +104,7 @@ class WedgeScene(PlateScene):
         return pts, keel, t, n_fluid
 
     def probe_commands(self, edge, t, n_fluid, probes, opt, pfile):
+        opt += " pbody yes" if self.pbody else ""
         cmds = PlateScene.probe_commands(self, edge, t, n_fluid, probes, opt, pfile)
         if not self.half and self.probes_left:
             a = math.radians(self.beta_left)
