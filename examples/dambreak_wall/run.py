@@ -79,7 +79,7 @@ def run_rsph(hdx, out, H=0.3, tend=8.0, nprocs=1, pair="", shift="yes", reuse=Fa
         cmd = lmp_command(nprocs) + ["-in", str(HERE / "in.dambreak_wall"), "-log", str(log), "-screen", "none",
                                      "-nocite", "-var", "plugin", plugin, "-var", "out", str(out),
                                      "-var", "H", str(H), "-var", "Hdx", str(hdx), "-var", "tend", str(tend),
-                                     "-var", "pair", pair, "-var", "shift", shift]
+                                     "-var", "pair", pair, "-var", "shift", shift, "-var", "probeopt", "pbody yes"]
         print(f"      rsph      H/dx = {hdx} on {nprocs} rank(s) (log: {log})", flush=True)
         t0 = time.perf_counter()
         with follow_log(log, tend, desc=f"rsph H/dx={hdx}"):     # T = t sqrt(g/H), as the log
@@ -91,9 +91,17 @@ def run_rsph(hdx, out, H=0.3, tend=8.0, nprocs=1, pair="", shift="yes", reuse=Fa
     rec = np.loadtxt(out / "probes.dat")
     n = len(SENSORS_Y)
     past = np.loadtxt(out / "pastwalls.dat", ndmin=2)
-    return dict(code="rsph", hdx=hdx, T=rec[:, 0] * np.sqrt(G / H), point=rec[:, 1:1 + n] / (RHO0 * G * H),
-                sensor=rec[:, 1 + n:1 + 2 * n] / (RHO0 * G * H), gauges=np.loadtxt(out / "gauges.dat"),
-                wall=wall, steps=steps, natoms=natoms, nprocs=nprocs, past_walls=int(past[:, 1].max()))
+    r = dict(code="rsph", hdx=hdx, T=rec[:, 0] * np.sqrt(G / H), point=rec[:, 1:1 + n] / (RHO0 * G * H),
+             sensor=rec[:, 1 + n:1 + 2 * n] / (RHO0 * G * H), gauges=np.loadtxt(out / "gauges.dat"),
+             wall=wall, steps=steps, natoms=natoms, nprocs=nprocs, past_walls=int(past[:, 1].max()))
+    if rec.shape[1] == 1 + 3 * n:    # pbody: the normal stress the wall feels (window max(D, 2 dx))
+        r["pbody"] = rec[:, 1 + 2 * n:1 + 3 * n] / (RHO0 * G * H)
+    return r
+
+
+def wall_felt(r):
+    """the run read by fix rsph/probe pbody (the stress the wall feels) instead of its sensors"""
+    return dict(r, code="rsph pbody", sensor=r["pbody"], point=r["pbody"])
 
 
 def sensor_points(dx):
@@ -234,7 +242,7 @@ def plot(runs, exp, path):
                 n = max(1, int(round(0.05 / np.median(np.diff(r["T"])))))
                 p = np.convolve(p, np.ones(n) / n, mode="same")
                 lab += " (mean over 0.05)"
-            a.plot(r["T"], p, lw=0.7, ls="-" if r["code"] == "rsph" else "--", label=lab)
+            a.plot(r["T"], p, lw=0.7, ls={"rsph": "-", "rsph pbody": "-."}.get(r["code"], "--"), label=lab)
         a.plot(Te, pe, color="k", lw=1.2, label="Lobovsky 2014 (one event)")
         a.set_ylim(-0.5, 4.0)
         a.set_ylabel(f"sensor {k} ({1000*SENSORS_Y[k-1]:.0f} mm): p/ρgH")
@@ -242,7 +250,7 @@ def plot(runs, exp, path):
         b = ax[k - 1][1]
         Te, he = exp["h"][k]
         b.plot(Te, he, color="k", lw=1.0, label="Lobovsky 2014")
-        for r in runs:
+        for r in (r for r in runs if r["code"] != "rsph pbody"):
             b.plot(r["gauges"][:, 0], r["gauges"][:, k] / 0.3, lw=0.8, ls="-" if r["code"] == "rsph" else "--",
                    label=f"{r['code']} H/dx={r['hdx']}")
         b.set_ylabel(f"gauge H{k} (x = {GAUGES_X[k-1]} m): h/H")
@@ -306,6 +314,8 @@ def main(argv=None):
     runs = []
     for hdx in a.hdx:
         runs.append(run_rsph(hdx, out / f"rsph_{hdx}", tend=a.tend, nprocs=a.np, pair=a.pair, reuse=a.reuse))
+        if "pbody" in runs[-1]:
+            runs.append(wall_felt(runs[-1]))
         if not a.no_peer and hdx <= a.peer_max:
             runs.append(run_taitwater(hdx, out / f"tait_{hdx}", tend=a.tend, reuse=a.reuse))
     for r in runs:

@@ -62,8 +62,14 @@ def follow_log(log, t_end, enabled=True, desc=None, time_scale=1.0):
 
     def follow():
         state, pos, t0, s0, shown = {}, 0, time.time(), None, 0.0
+        start = time.time() - 1.0
         while not stop.is_set():
             try:
+                st = os.stat(log)
+                if st.st_mtime < start:          # an earlier run's log, not yet rewritten
+                    raise OSError
+                if st.st_size < pos:             # rewritten since: read it from the start
+                    pos, state, s0 = 0, {}, None
                 with open(log) as f:
                     f.seek(pos)
                     chunk = f.read()
