@@ -6,17 +6,17 @@
 
 #include "atom.h"
 #include "error.h"
-#include "fix_rsph_integrate.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "pair_rsph.h"
+#include "rsph_scheme.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 
 ComputeRsphAtom::ComputeRsphAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), values(nullptr), pair(nullptr), fint(nullptr)
+    Compute(lmp, narg, arg), nmax(0), values(nullptr), pair(nullptr), fluid(nullptr)
 {
   if (narg != 3) error->all(FLERR, "compute rsph/atom takes no arguments: compute ID group rsph/atom");
   peratom_flag = 1;
@@ -31,12 +31,12 @@ ComputeRsphAtom::~ComputeRsphAtom()
 void ComputeRsphAtom::init()
 {
   pair = PairRsph::find(lmp, "compute rsph/atom");
-  fint = FixRsphIntegrate::find(lmp, "compute rsph/atom");
+  fluid = &RsphScheme::of(lmp).fluid("compute rsph/atom");
   // columns 4-5 (p*_w of wall particles and its weight) cost the pair a reverse communication per step: asked
   // for only where the group holds wall particles
   int mine = 0, any = 0;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && fint->is_wall(atom->type[i])) mine = 1;
+    if ((atom->mask[i] & groupbit) && fluid->is_wall(atom->type[i])) mine = 1;
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) pair->request_wall_pressure();
 }
@@ -55,12 +55,12 @@ void ComputeRsphAtom::compute_peratom()
   for (int i = 0; i < atom->nlocal; i++) {
     for (int c = 0; c < 5; c++) values[i][c] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    if (fint->is_wall(type[i])) {
+    if (fluid->is_wall(type[i])) {
       values[i][3] = pair->wall_pressure(i);
       values[i][4] = pair->wall_wetness(i);
       continue;
     }
-    const auto &e = fint->eos(type[i]);
+    const auto &e = fluid->eos_of(type[i]);
     values[i][0] = e.pressure(rho[i]);
     values[i][1] = pair->lambda ? pair->lambda[i] : 0.0;
     values[i][2] = e.sound_speed(rho[i]);

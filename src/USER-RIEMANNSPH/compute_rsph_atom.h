@@ -30,7 +30,7 @@ class ComputeRsphAtom : public Compute {
   int nmax;
   double **values;
   class PairRsph *pair;
-  class FixRsphIntegrate *fint;
+  const struct RsphFluid *fluid;    // EOS per type and walls (the scheme's description)
 };
 
 }    // namespace LAMMPS_NS

@@ -10,25 +10,30 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_rsph_body.h"
-#include "fix_rsph_integrate.h"
 #include "force.h"
 #include "group.h"
 #include "math_const.h"
 #include "modify.h"
-#include "pair_rsph.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
 #include "update.h"
+
+#include "rsph_kernel.h"
+#include "rsph_scheme.h"
 
 #include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
+using RiemannSPH::wendland_w_normed;
 
 /* fix ID group rsph/apr types T0 T1 ... TL [every N] [buffer F]
        box L xlo xhi ylo yhi [zlo zhi] [angle A] [vel vx vy vz | body BODYID]   (one per level 1..L)
    with angle A the limits are along the axes turned by A degrees about z (a pitched plate's) */
 FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), every(10), buffer_factor(1.0), iflag(-1), nlevel(0), count_split(0),
+    Fix(lmp, narg, arg), every(10), buffer_factor(1.0), nlevel(0), count_split(0),
     count_delete(0)
 {
   dim = domain->dimension;
@@ -117,11 +122,11 @@ FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
   for (int l = 1; l < nlevel; l++)
     if (!given[l]) error->all(FLERR, "fix rsph/apr: {} levels need boxes 1..{}, box {} is missing", nlevel,
                               nlevel - 1, l);
-  tlevel.assign(atom->ntypes + 1, -1);
+  level.assign(atom->ntypes + 1, -1);
   for (int l = 0; l < nlevel; l++) {
-    if (tlevel[types[l]] >= 0)
+    if (level[types[l]] >= 0)
       error->all(FLERR, "fix rsph/apr: atom type {} is given for two levels", types[l]);
-    tlevel[types[l]] = l;
+    level[types[l]] = l;
   }
   census.assign(2 * nlevel, 0);
 
@@ -131,10 +136,19 @@ FixRsphApr::FixRsphApr(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
   force_reneighbor = 1;
   next_reneighbor = -1;
+  comm_forward = 7;    // rho, v, vest of the passive particles
+  comm_reverse = 5;    // their Shepard sums
+  // pair rsph and the other styles read the levels and the per-atom flags in the scheme's description
+  description = &RsphScheme::attach(lmp);
+  RsphScheme::add(description->refinements, this);
 }
 
 FixRsphApr::~FixRsphApr()
 {
+  if (description) {
+    RsphScheme::remove(description->refinements, this);
+    RsphScheme::detach(lmp);
+  }
   if (modify->get_fix_by_id(id_prop)) modify->delete_fix(id_prop);
 }
 
@@ -150,34 +164,29 @@ int FixRsphApr::setmask()
   return FixConst::PRE_EXCHANGE;
 }
 
-FixRsphApr *FixRsphApr::find_optional(LAMMPS *lmp)
-{
-  auto f = lmp->modify->get_fix_by_style("^rsph/apr$");
-  if (f.size() > 1) lmp->error->all(FLERR, "Only one fix rsph/apr may be defined");
-  return f.empty() ? nullptr : dynamic_cast<FixRsphApr *>(f[0]);
-}
-
-int *FixRsphApr::flags() const
-{
-  return iflag >= 0 ? atom->ivector[iflag] : nullptr;
-}
-
 void FixRsphApr::init()
 {
   int fl, cols;
   iflag = atom->find_custom("rsph_apr", fl, cols);
   if (iflag < 0 || fl != 0 || cols != 0)
     error->all(FLERR, "fix rsph/apr: its per-atom property i_rsph_apr is missing");
-  auto pair = PairRsph::find(lmp, "fix rsph/apr");
-  auto fint = FixRsphIntegrate::find(lmp, "fix rsph/apr");
+  // Neighbor::init sets its build count back to 0 at every run: a count kept from the last
+  // run could match again (run 0, then run N) and keep its pair list of the old atom order
+  mix_built = -1;
+  // the spacings and the kernel support of pair rsph, through its extract()
+  if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/apr requires pair_style rsph");
+  int d2, d0;
+  double **pdx = (double **) force->pair->extract("dx", d2);
+  const double support = *(double *) force->pair->extract("support", d0);
+  fluid = &description->fluid("fix rsph/apr");
   dxl.assign(nlevel, 0.0);
   for (int l = 0; l < nlevel; l++) {
     const int t = types[l];
-    if (fint->is_wall(t)) error->all(FLERR, "fix rsph/apr: type {} is a wall type", t);
-    if (!fint->has_eos(t))
+    if (fluid->is_wall(t)) error->all(FLERR, "fix rsph/apr: type {} is a wall type", t);
+    if (!fluid->has_eos(t))
       error->all(FLERR, "fix rsph/apr: level {} (type {}) has no EOS: add 'eos {} rho0 c0 gamma p0' to "
                  "fix rsph/integrate", l, t, t);
-    dxl[l] = pair->dx[t][t];
+    dxl[l] = pdx[t][t];
     if (dxl[l] <= 0.0) error->all(FLERR, "fix rsph/apr: type {} has no pair_coeff spacing", t);
     if (l > 0 && fabs(dxl[l - 1] - 2.0 * dxl[l]) > 1e-9 * dxl[l - 1])
       error->all(FLERR, "fix rsph/apr: the spacing of level {} (type {}: {}) must be half that of level "
@@ -185,7 +194,7 @@ void FixRsphApr::init()
   }
   for (int l = 1; l < nlevel; l++) {
     Box &b = boxes[l];
-    b.buffer = buffer_factor * pair->support * dxl[l - 1] + pair->support * dxl[l];
+    b.buffer = buffer_factor * support * dxl[l - 1] + support * dxl[l];
     b.body = nullptr;
     if (!b.bodyid.empty()) {
       b.body = dynamic_cast<FixRsphBody *>(modify->get_fix_by_id(b.bodyid));
@@ -201,7 +210,7 @@ void FixRsphApr::init()
     bool same = true;
     for (int a = 0; a < 3; a++) same = same && b.vel[a] == c.vel[a];
     if (!same) continue;
-    const double m = b.buffer + pair->support * dxl[l - 1];
+    const double m = b.buffer + support * dxl[l - 1];
     if (b.angle == c.angle) {
       for (int a = 0; a < dim; a++)
         if (b.lo[a] - m < c.lo[a] || b.hi[a] + m > c.hi[a])
@@ -386,4 +395,159 @@ double FixRsphApr::compute_vector(int n)
   if (n == 0) return (double) count_split;
   if (n == 1) return (double) count_delete;
   return (double) census[n - 2];
+}
+
+/* passive particles of the refinement (fix rsph/apr) take rho and v from a
+   Shepard interpolation of the active fluid particles of any level around
+   them (the active particles of all levels tile the fluid once); W uses the
+   kernel of the type pair, i.e. the mean spacing of the two levels. A
+   passive particle with no active neighbour keeps its values. */
+void FixRsphApr::interpolate_passive(const RsphKernel &k)
+{
+  if (dim == 2) shepard<2>(k);
+  else shepard<3>(k);
+}
+
+template <int DIM> void FixRsphApr::shepard(const RsphKernel &k)
+{
+  const double *const *x = atom->x;
+  const double *const *v = atom->v;
+  const double *rho = atom->rho, *vol = atom->vfrac;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton = force->newton_pair;
+  const int nn = newton ? nall : nlocal;
+  const int *pflag = atom->ivector[iflag];
+  const int *wall = fluid->wall.data();
+  if ((int) shep.size() < 5 * nall) shep.resize(5 * (size_t) nall);
+  for (int i = 0; i < nn; i++)
+    for (int c = 0; c < 5; c++) shep[5 * i + c] = 0.0;
+  if (mix_built != neighbor->ncalls) {
+    mix_built = neighbor->ncalls;
+    mixrow.clear();
+    mixstart.assign(1, 0);
+    mixj.clear();
+    const int inum = k.list->inum;
+    const int *ilist = k.list->ilist, *numneigh = k.list->numneigh;
+    int **firstneigh = k.list->firstneigh;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (wall[type[i]]) continue;
+      const int pi = pflag[i] & 1;
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      const size_t n0 = mixj.size();
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (wall[type[j]] || (pflag[j] & 1) == pi) continue;    // only active -> passive
+        mixj.push_back(j);
+      }
+      if (mixj.size() > n0) {
+        mixrow.push_back(i);
+        mixstart.push_back((int) mixj.size());
+      }
+    }
+  }
+  const int nrow = (int) mixrow.size();
+  for (int r = 0; r < nrow; r++) {
+    const int i = mixrow[r];
+    const int itype = type[i];
+    const double *cutsqi = k.cutsq[itype], *cuti = k.cut[itype];
+    const double *normi = k.knorm[itype];
+    const double xi[3] = {x[i][0], x[i][1], x[i][2]};
+    // W(|x_j - x_i|) of the type pair; 0 outside its support
+    auto kernel_at = [&](int j) {
+      const int jtype = type[j];
+      double rsq = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        const double d = x[j][a] - xi[a];
+        rsq += d * d;
+      }
+      return rsq < cutsqi[jtype] ? wendland_w_normed(sqrt(rsq), cuti[jtype], normi[jtype]) : 0.0;
+    };
+    if (pflag[i] & 1) {
+      // passive i: its sums stay in registers through the row (each add in the order of
+      // the list, as a scatter to shep would make them)
+      double s[5];
+      for (int c = 0; c < 5; c++) s[c] = shep[5 * i + c];
+      for (int q = mixstart[r]; q < mixstart[r + 1]; q++) {
+        const int j = mixj[q];
+        const double wk = kernel_at(j);
+        if (wk == 0.0) continue;
+        const double w = wk * vol[j];
+        s[0] += w;
+        s[1] += w * rho[j];
+        for (int a = 0; a < DIM; a++) s[2 + a] += w * v[j][a];
+      }
+      for (int c = 0; c < 5; c++) shep[5 * i + c] = s[c];
+    } else {
+      const double Vi = vol[i], rhoi = rho[i];
+      const double vi[3] = {v[i][0], v[i][1], v[i][2]};
+      for (int q = mixstart[r]; q < mixstart[r + 1]; q++) {
+        const int j = mixj[q];
+        if (!newton && j >= nlocal) continue;
+        const double wk = kernel_at(j);
+        if (wk == 0.0) continue;
+        const double w = wk * Vi;
+        double *sj = &shep[5 * (size_t) j];
+        sj[0] += w;
+        sj[1] += w * rhoi;
+        for (int a = 0; a < DIM; a++) sj[2 + a] += w * vi[a];
+      }
+    }
+  }
+  if (newton) comm->reverse_comm(this);
+  double **vv = atom->v, **vest = atom->vest;
+  double *rr = atom->rho, *m = atom->rmass;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(pflag[i] & 1) || wall[type[i]]) continue;
+    const double *s = &shep[5 * (size_t) i];
+    if (s[0] <= 0.0) continue;
+    rr[i] = s[1] / s[0];
+    m[i] = rr[i] * vol[i];
+    for (int a = 0; a < DIM; a++) vv[i][a] = vest[i][a] = s[2 + a] / s[0];
+  }
+  comm->forward_comm(this);
+}
+
+// forward: the interpolated rho, v and transport velocity of the passive particles
+int FixRsphApr::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  double **v = atom->v, **vest = atom->vest;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    buf[m++] = atom->rho[j];
+    for (int a = 0; a < 3; a++) buf[m++] = v[j][a];
+    for (int a = 0; a < 3; a++) buf[m++] = vest[j][a];
+  }
+  return m;
+}
+
+void FixRsphApr::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  double **v = atom->v, **vest = atom->vest;
+  for (int i = first; i < first + n; i++) {
+    atom->rho[i] = buf[m++];
+    for (int a = 0; a < 3; a++) v[i][a] = buf[m++];
+    for (int a = 0; a < 3; a++) vest[i][a] = buf[m++];
+  }
+}
+
+// reverse: the 5 Shepard sums (weight, rho, v) that ghosts collected
+int FixRsphApr::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 5; c++) buf[m++] = shep[5 * (size_t) i + c];
+  return m;
+}
+
+void FixRsphApr::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 5; c++) shep[5 * (size_t) list[k] + c] += buf[m++];
 }

@@ -12,7 +12,9 @@
      buffer, or inside the finer box) it is passive: pair rsph does not
      pair levels, so that every level is its own SPH system, and a passive
      particle takes rho and v from a Shepard interpolation of the active
-     particles (of any level) around it and moves with that velocity.
+     particles (of any level) around it and moves with that velocity: this
+     fix makes the interpolation, on pair rsph's neighbour list, when pair
+     rsph asks at the start of each force evaluation.
    * A mother entering box l+1 plus its buffer, less one fine spacing,
      splits into 2^d daughters
      (square/cube at +-dx_{l+1}/2, each V/2^d, same rho and v); it stays
@@ -32,13 +34,14 @@ FixStyle(rsph/apr,FixRsphApr);
 #define LMP_FIX_RSPH_APR_H
 
 #include "fix.h"
+#include "rsph_scheme.h"
 
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class FixRsphApr : public Fix {
+class FixRsphApr : public Fix, public RsphLevels {
  public:
   enum { PASSIVE = 1, SPLIT = 2 };
   FixRsphApr(class LAMMPS *, int, char **);
@@ -49,12 +52,11 @@ class FixRsphApr : public Fix {
   void setup_pre_exchange() override;
   void pre_exchange() override;
   double compute_vector(int) override;
-
-  // level of an atom type (-1: not a refined fluid type)
-  int level_of_type(int t) const { return t < (int) tlevel.size() ? tlevel[t] : -1; }
-  // per-atom flags (owned + ghost); valid after the fix's setup
-  int *flags() const;
-  static FixRsphApr *find_optional(class LAMMPS *lmp);
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void interpolate_passive(const RsphKernel &) override;
 
  private:
   struct Box {
@@ -68,13 +70,13 @@ class FixRsphApr : public Fix {
     double buffer;             // width of the buffer around the box (level l particles)
   };
   std::vector<int> types;      // atom type of each level
-  std::vector<int> tlevel;     // level of each atom type
+  class RsphScheme *description = nullptr;    // holds this fix's levels (RsphLevels)
+  const RsphFluid *fluid = nullptr;
   std::vector<Box> boxes;      // boxes[l] for level l >= 1 (boxes[0] unused)
   std::vector<double> dxl;     // spacing per level
   int every, dim;
   double buffer_factor;
   std::string id_prop;
-  int iflag;                   // index of i_rsph_apr in atom->ivector
   int nlevel;
   bigint count_split, count_delete;
   std::vector<bigint> census;  // active, passive particles of each level after the last update
@@ -87,6 +89,14 @@ class FixRsphApr : public Fix {
   bool inside_box(int l, const double *x, const Placed &p, double grow) const;
   void to_box_axes(int l, const double *x, const double *d, double *xr) const;
   void refine();
+  // the passive interpolation: the active-passive fluid pairs of pair rsph's neighbour list,
+  // the only ones it reads: rows mixrow (atom i) with partners mixj[mixstart[r]..mixstart[r+1]),
+  // in list order. Rebuilt with the list: the flags change only where it is rebuilt (refine()
+  // runs in pre_exchange)
+  std::vector<int> mixrow, mixstart, mixj;
+  bigint mix_built = -1;    // neighbor->ncalls when the list was made (-1: make it at the next call)
+  std::vector<double> shep;    // 5 Shepard sums per atom (owned + ghost): weight, rho, v
+  template <int DIM> void shepard(const RsphKernel &);
 };
 
 }    // namespace LAMMPS_NS

@@ -8,15 +8,15 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_rsph_integrate.h"
 #include "force.h"
-#include "pair_rsph.h"
 #include "group.h"
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
 #include "variable.h"
+
+#include "rsph_scheme.h"
 
 #include <cmath>
 #include <cstring>
@@ -27,9 +27,9 @@ using namespace FixConst;
 /* fix ID group rsph/body vel vx vy vz [ref x y z]
    vx, vy, vz: numbers or v_name (equal-style variables) */
 FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), ref_set(false), ref_init(false), pair(nullptr), nmax(0), xstart(nullptr)
+    Fix(lmp, narg, arg), ref_set(false), ref_init(false), description(nullptr), nmax(0), xstart(nullptr)
 {
-  for (int a = 0; a < 3; a++) ref[a] = ref0[a] = ref_user[a] = ref_first[a] = accel[a] = vel[a] = 0.0;
+  for (int a = 0; a < 3; a++) ref[a] = ref0[a] = ref_user[a] = ref_first[a] = motion.accel[a] = vel[a] = 0.0;
   vector_flag = 1;
   size_vector = 6;
   global_freq = 1;
@@ -37,7 +37,7 @@ FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   for (int a = 0; a < 3; a++) vvar[a] = -1, vconst[a] = vel[a] = ref[a] = ref0[a] = ref_user[a] = 0.0;
   for (int a = 0; a < 6; a++) fm[a] = 0.0;
-  accel[0] = accel[1] = accel[2] = 0.0;
+  motion.accel[0] = motion.accel[1] = motion.accel[2] = 0.0;
   bool have_vel = false;
   int iarg = 3;
   while (iarg < narg) {
@@ -61,10 +61,17 @@ FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
   if (!have_vel) error->all(FLERR, "fix rsph/body needs 'vel vx vy vz' (numbers or v_name)");
   if (domain->dimension == 2 && (vconst[2] != 0.0 || !vstr[2].empty()))
     error->all(FLERR, "fix rsph/body: the z velocity must be 0 in 2D");
+  // pair rsph reads the body's wall types and their acceleration from the scheme's description
+  description = &RsphScheme::attach(lmp);
+  RsphScheme::add(description->movers, &motion);
 }
 
 FixRsphBody::~FixRsphBody()
 {
+  if (description) {
+    RsphScheme::remove(description->movers, &motion);
+    RsphScheme::detach(lmp);
+  }
   memory->destroy(xstart);
 }
 
@@ -84,24 +91,24 @@ void FixRsphBody::init()
     if (!input->variable->equalstyle(vvar[a]))
       error->all(FLERR, "fix rsph/body: velocity variable v_{} must be equal-style", vstr[a]);
   }
-  auto fint = FixRsphIntegrate::find(lmp, "fix rsph/body");
+  const RsphFluid &fluid = description->fluid("fix rsph/body");
   int bad = 0;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && !fint->is_wall(atom->type[i])) bad = 1;
+    if ((atom->mask[i] & groupbit) && !fluid.is_wall(atom->type[i])) bad = 1;
   int any = 0;
   MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
     error->all(FLERR, "fix rsph/body: group {} holds atoms of a non-wall type: declare the body's "
                "types with 'wall' in fix rsph/integrate", group->names[igroup]);
-  pair = PairRsph::find(lmp, "fix rsph/body");
+  if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/body requires pair_style rsph");
   // the wall types of this body: they carry its acceleration in the wall condition
   std::vector<int> mine(atom->ntypes + 1, 0), all(atom->ntypes + 1, 0);
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) mine[atom->type[i]] = 1;
   MPI_Allreduce(mine.data(), all.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
-  types.clear();
+  motion.types.clear();
   for (int t = 1; t <= atom->ntypes; t++)
-    if (all[t]) types.push_back(t);
+    if (all[t]) motion.types.push_back(t);
 }
 
 void FixRsphBody::setup(int vflag)
@@ -130,9 +137,7 @@ void FixRsphBody::setup(int vflag)
     ref_init = true;
   }
   evaluate(vel);    // at setup LAMMPS's clock reads t_n
-  for (int a = 0; a < 3; a++) accel[a] = 0.0;
-  if (pair)
-    for (int t : types) pair->set_wall_acceleration(t, accel);
+  for (int a = 0; a < 3; a++) motion.accel[a] = 0.0;
   // body particles carry the body velocity from the start
   double **v = atom->v, **vest = atom->vest;
   for (int i = 0; i < atom->nlocal; i++)
@@ -162,9 +167,7 @@ void FixRsphBody::begin_step()
 {
   double vend[3];
   evaluate(vend);
-  for (int a = 0; a < 3; a++) accel[a] = (vend[a] - vel[a]) / update->dt;
-  if (pair)
-    for (int t : types) pair->set_wall_acceleration(t, accel);
+  for (int a = 0; a < 3; a++) motion.accel[a] = (vend[a] - vel[a]) / update->dt;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(xstart);
@@ -184,8 +187,8 @@ void FixRsphBody::place(double h)
   double **x = atom->x, **v = atom->v, **vest = atom->vest;
   double vh[3], dxh[3];
   for (int a = 0; a < 3; a++) {
-    vh[a] = vel[a] + h * accel[a];
-    dxh[a] = h * vel[a] + 0.5 * h * h * accel[a];
+    vh[a] = vel[a] + h * motion.accel[a];
+    dxh[a] = h * vel[a] + 0.5 * h * h * motion.accel[a];
   }
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)

@@ -19,6 +19,7 @@ FixStyle(rsph/body,FixRsphBody);
 #define LMP_FIX_RSPH_BODY_H
 
 #include "fix.h"
+#include "rsph_scheme.h"
 
 #include <string>
 #include <vector>
@@ -55,9 +56,8 @@ class FixRsphBody : public Fix {
   double vconst[3], vel[3];
   double ref[3], ref0[3], ref_user[3], ref_first[3];    // moment reference now, at t_n, as given
   bool ref_set, ref_init;
-  double accel[3];
-  class PairRsph *pair;
-  std::vector<int> types;    // the wall types of this body
+  RsphWallMotion motion;     // the wall types of this body and its acceleration over the step
+  class RsphScheme *description;
   double fm[6];
   int nmax;
   double **xstart;

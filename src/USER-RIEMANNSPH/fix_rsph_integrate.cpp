@@ -19,6 +19,7 @@
 #include "output.h"
 #include "pair.h"
 #include "pair_rsph.h"
+#include "rsph_scheme.h"
 #include "update.h"
 #include "write_restart.h"
 
@@ -48,7 +49,7 @@ FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(RK2), cfl(0.375), adaptive(1), dtmax(0.0),
     nmax(0), x0(nullptr), vol0(nullptr), m0(nullptr), mom0(nullptr), kx(nullptr),
     kvol(nullptr), km(nullptr), kmom(nullptr), last_dt_limit(0.0), wallcheck(100), past_walls(0),
-    past_warned(0), pair(nullptr)
+    past_warned(0), description(nullptr), pair(nullptr)
 {
   failfile = "rsph_failed.*.restart";
   time_integrate = 1;
@@ -58,11 +59,12 @@ FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
-  gravity[0] = gravity[1] = gravity[2] = 0.0;
   const int nt = atom->ntypes + 1;
-  eos_.assign(nt, StiffenedEOS());
-  eos_set_.assign(nt, 0);
-  wall_.assign(nt, 0);
+  fluid_.eos.assign(nt, StiffenedEOS());
+  fluid_.eos_set.assign(nt, 0);
+  fluid_.wall.assign(nt, 0);
+  fluid_.igroup = igroup;
+  fluid_.groupbit = groupbit;
 
   int iarg = 3;
   auto need = [&](int n) {
@@ -88,23 +90,23 @@ FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
       if (e.gamma < 1.0)
         error->all(FLERR, "fix rsph/integrate: eos gamma must be >= 1, got {}", e.gamma);
       for (int t = lo; t <= hi; t++) {
-        if (eos_set_[t])
+        if (fluid_.eos_set[t])
           error->all(FLERR,
                      "fix rsph/integrate: atom type {} has two 'eos' entries: give each type one "
                      "(a range such as '1*3' covers several types)",
                      t);
-        eos_[t] = e, eos_set_[t] = 1;
+        fluid_.eos[t] = e, fluid_.eos_set[t] = 1;
       }
       iarg += 6;
     } else if (key == "wall") {
       need(1);
       int lo, hi;
       utils::bounds(FLERR, arg[iarg + 1], 1, atom->ntypes, lo, hi, error);
-      for (int t = lo; t <= hi; t++) wall_[t] = 1;
+      for (int t = lo; t <= hi; t++) fluid_.wall[t] = 1;
       iarg += 2;
     } else if (key == "gravity") {
       need(3);
-      for (int a = 0; a < 3; a++) gravity[a] = utils::numeric(FLERR, arg[iarg + 1 + a], false, lmp);
+      for (int a = 0; a < 3; a++) fluid_.gravity[a] = utils::numeric(FLERR, arg[iarg + 1 + a], false, lmp);
       iarg += 4;
     } else if (key == "scheme") {
       need(1);
@@ -158,12 +160,19 @@ FixRsphIntegrate::FixRsphIntegrate(LAMMPS *lmp, int narg, char **arg) :
                "use 'cfl {}' or less (the limits: rk2 {}, rk4 {}, euler {})",
                cfl, lim[k], k == 2 ? "rk4" : k == 1 ? "rk2" : "euler", domain->dimension, lim[k],
                lim[1], lim[2], lim[0]);
-  if (domain->dimension == 2 && gravity[2] != 0.0)
+  if (domain->dimension == 2 && fluid_.gravity[2] != 0.0)
     error->all(FLERR, "fix rsph/integrate: gravity z component must be 0 in 2D");
+  // the EOS, walls and gravity are the scheme's description: every style reads them there
+  description = &RsphScheme::attach(lmp);
+  RsphScheme::add(description->fluids, &fluid_);
 }
 
 FixRsphIntegrate::~FixRsphIntegrate()
 {
+  if (description) {
+    RsphScheme::remove(description->fluids, &fluid_);
+    RsphScheme::detach(lmp);
+  }
   memory->destroy(x0);
   memory->destroy(vol0);
   memory->destroy(m0);
@@ -195,7 +204,7 @@ void FixRsphIntegrate::init()
   int missing = 0;
   const int *type = atom->type, *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((mask[i] & groupbit) && !wall_[type[i]] && !eos_set_[type[i]]) missing = MAX(missing, type[i]);
+    if ((mask[i] & groupbit) && !fluid_.wall[type[i]] && !fluid_.eos_set[type[i]]) missing = MAX(missing, type[i]);
   int all = 0;
   MPI_Allreduce(&missing, &all, 1, MPI_INT, MPI_MAX, world);
   if (all)
@@ -205,24 +214,15 @@ void FixRsphIntegrate::init()
                all, all, all);
 }
 
-FixRsphIntegrate *FixRsphIntegrate::find(LAMMPS *lmp, const std::string &who)
-{
-  auto fints = lmp->modify->get_fix_by_style("^rsph/integrate$");
-  if (fints.size() != 1)
-    lmp->error->all(FLERR, "{} requires exactly one fix rsph/integrate (it defines the EOS of each "
-                    "atom type), found {}", who, fints.size());
-  return dynamic_cast<FixRsphIntegrate *>(fints[0]);
-}
-
 bool FixRsphIntegrate::integrated(int i) const
 {
-  return (atom->mask[i] & groupbit) && !wall_[atom->type[i]] && !(pair && pair->is_passive(i));
+  return (atom->mask[i] & groupbit) && !fluid_.wall[atom->type[i]] && !(pair && pair->is_passive(i));
 }
 
 // passive particles of the refinement only move, with their interpolated velocity
 bool FixRsphIntegrate::advected(int i) const
 {
-  return pair && pair->is_passive(i) && (atom->mask[i] & groupbit) && !wall_[atom->type[i]];
+  return pair && pair->is_passive(i) && (atom->mask[i] & groupbit) && !fluid_.wall[atom->type[i]];
 }
 
 void FixRsphIntegrate::setup(int /*vflag*/)
@@ -336,7 +336,7 @@ double FixRsphIntegrate::cfl_limit_dt()
     if (!integrated(i)) continue;
     const int t = type[i];
     const double R = sqrt(cut[t][t]);
-    const double c = eos_[t].sound_speed(rho[i]);
+    const double c = fluid_.eos[t].sound_speed(rho[i]);
     const double vv = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     dtmin = MIN(dtmin, cfl * R / (c + vv));
   }
@@ -356,7 +356,7 @@ bool FixRsphIntegrate::state_ok() const
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     z += 0.0 * (x[i][0] + x[i][1] + x[i][2]) + 0.0 * (v[i][0] + v[i][1] + v[i][2]);
-    if (wall_[type[i]]) continue;
+    if (fluid_.wall[type[i]]) continue;
     z += 0.0 * (rho[i] + vol[i] + m[i]);
     pmin = MIN(pmin, rho[i]);
     pmin = MIN(pmin, vol[i]);
@@ -382,7 +382,7 @@ FixRsphIntegrate::BadState FixRsphIntegrate::find_bad() const
       if (!std::isfinite(x[i][a])) f = F_X, val = x[i][a];
       else if (!std::isfinite(v[i][a])) f = F_V, val = v[i][a];
     }
-    if (!f && !wall_[type[i]]) {
+    if (!f && !fluid_.wall[type[i]]) {
       if (!(std::isfinite(rho[i]) && rho[i] > 0.0)) f = F_RHO, val = rho[i];
       else if (!(std::isfinite(vol[i]) && vol[i] > 0.0)) f = F_VOL, val = vol[i];
       else if (!(std::isfinite(m[i]) && m[i] > 0.0)) f = F_MASS, val = m[i];
@@ -417,7 +417,7 @@ void FixRsphIntegrate::close_pair(tagint &a, tagint &b, double &r_dx) const
       const int *jl = list->firstneigh[i];
       for (int jj = 0; jj < list->numneigh[i]; jj++) {
         const int j = jl[jj] & NEIGHMASK;
-        if (wall_[type[i]] && wall_[type[j]]) continue;
+        if (fluid_.wall[type[i]] && fluid_.wall[type[j]]) continue;
         double r2 = 0.0;
         for (int c = 0; c < 3; c++) r2 += (x[i][c] - x[j][c]) * (x[i][c] - x[j][c]);
         const double r = sqrt(r2) / pair->dx[type[i]][type[j]];
@@ -544,7 +544,7 @@ void FixRsphIntegrate::accumulate(double w)
     if (!integrated(i)) continue;
     for (int a = 0; a < 3; a++) {
       kx[i][a] += w * vest[i][a];
-      kmom[i][a] += w * (f[i][a] + m[i] * gravity[a]);
+      kmom[i][a] += w * (f[i][a] + m[i] * fluid_.gravity[a]);
     }
     kvol[i] += w * dvol[i];
     km[i] += w * dm[i];
@@ -562,7 +562,7 @@ void FixRsphIntegrate::set_stage(double a)
       for (int c = 0; c < 3; c++) x[i][c] = x0[i][c] + h * vest[i][c];
     if (!integrated(i)) continue;
     double mom[3];
-    for (int c = 0; c < 3; c++) mom[c] = mom0[i][c] + h * (f[i][c] + m[i] * gravity[c]);
+    for (int c = 0; c < 3; c++) mom[c] = mom0[i][c] + h * (f[i][c] + m[i] * fluid_.gravity[c]);
     for (int c = 0; c < 3; c++) x[i][c] = x0[i][c] + h * vest[i][c];
     vol[i] = vol0[i] + h * dvol[i];
     m[i] = m0[i] + h * dm[i];

@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    riemannsph: fix rsph/integrate
-   Owns the per-type stiffened EOS and the wall types, adds gravity, and
-   advances {x, V, m, m v} with an explicit Runge-Kutta scheme (RK2 Heun
+   Puts the per-type stiffened EOS, the wall types and gravity into the
+   scheme's description (rsph_scheme.h), adds gravity, and advances
+   {x, V, m, m v} with an explicit Runge-Kutta scheme (RK2 Heun
    by default, classical RK4 or forward Euler on request). Stage 1 uses the
    rates of LAMMPS's own force evaluation; the other stages re-run the pair
    style inside final_integrate on the same neighbour list. The time step
@@ -20,7 +21,7 @@ FixStyle(rsph/integrate,FixRsphIntegrate);
 #define LMP_FIX_RSPH_INTEGRATE_H
 
 #include "fix.h"
-#include "rsph_eos.h"
+#include "rsph_scheme.h"
 
 #include <string>
 #include <vector>
@@ -39,15 +40,7 @@ class FixRsphIntegrate : public Fix {
   double compute_scalar() override;
   double compute_vector(int) override;
 
-  // read by pair rsph and fix rsph/shift
-  const RiemannSPH::StiffenedEOS &eos(int itype) const { return eos_[itype]; }
-  bool is_wall(int itype) const { return wall_[itype] != 0; }
-  bool has_eos(int itype) const { return eos_set_[itype] != 0; }
-  const int *wall_flags() const { return wall_.data(); }
-  double gravity[3];
   double cfl_limit_dt();    // largest stable dt now (collective)
-  // the one fix rsph/integrate of this LAMMPS; an error naming 'who' otherwise
-  static FixRsphIntegrate *find(class LAMMPS *lmp, const std::string &who);
 
  private:
   enum Scheme { EULER, RK2, RK4 };
@@ -56,8 +49,8 @@ class FixRsphIntegrate : public Fix {
   int adaptive;
   double dtmax;
   std::string failfile;    // restart file of the last good step when the state goes bad
-  std::vector<RiemannSPH::StiffenedEOS> eos_;
-  std::vector<int> eos_set_, wall_;
+  RsphFluid fluid_;    // EOS, walls, gravity: registered in the scheme's description
+  class RsphScheme *description;
   std::vector<class FixRsphBody *> bodies;    // placed at every stage time
 
   int nmax;

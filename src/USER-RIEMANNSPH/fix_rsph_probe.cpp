@@ -9,11 +9,11 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_rsph_body.h"
-#include "fix_rsph_integrate.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "pair_rsph.h"
+#include "rsph_scheme.h"
 #include "rsph_kernel.h"
 #include "update.h"
 
@@ -31,7 +31,7 @@ using namespace RiemannSPH;
    fix ID group rsph/probe [body BODY] points N x1 y1 [z1] ... [every N | rate HZ] [filter HZ]
        file NAME */
 FixRsphProbe::FixRsphProbe(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), body(nullptr), fint(nullptr), pair(nullptr), length(0.0), width(0.0),
+    Fix(lmp, narg, arg), body(nullptr), fluid(nullptr), pair(nullptr), length(0.0), width(0.0),
     diameter(0.0), nprobe(0), nsub(1), every_steps(1), free_points(0), want_pstar(0), want_pbody(0),
     rate(0.0), filter_rate(0.0), next_sample(0.0), depth(0.0), pwindow(0.0), nmax_atom(0),
     fnormal(nullptr), fp(nullptr)
@@ -255,13 +255,13 @@ void FixRsphProbe::init()
     if (!body) error->all(FLERR, "fix rsph/probe: body {} is not a fix rsph/body", bodyid);
   }
   pair = PairRsph::find(lmp, "fix rsph/probe");
-  fint = FixRsphIntegrate::find(lmp, "fix rsph/probe");
+  fluid = &RsphScheme::of(lmp).fluid("fix rsph/probe");
   if (want_pstar) pair->request_wall_pressure();
 
   // sensor resolution: sub-points every quarter of the finest fluid spacing
   double dxmin = 1e300;
   for (int t = 1; t <= atom->ntypes; t++)
-    if (!fint->is_wall(t) && pair->dx[t][t] > 0.0) dxmin = MIN(dxmin, pair->dx[t][t]);
+    if (!fluid->is_wall(t) && pair->dx[t][t] > 0.0) dxmin = MIN(dxmin, pair->dx[t][t]);
   if (diameter > 0.0 && diameter < dxmin && comm->me == 0)
     error->warning(FLERR, "fix rsph/probe: sensor diameter {} is smaller than the particle spacing "
                    "{}: the sensor average is close to the point value", diameter, dxmin);
@@ -271,13 +271,13 @@ void FixRsphProbe::init()
     // across the face
     rwall.assign(atom->ntypes + 1, 0.0);
     for (int t = 1; t <= atom->ntypes; t++)
-      if (fint->is_wall(t))
+      if (fluid->is_wall(t))
         for (int j = 1; j <= atom->ntypes; j++)
-          if (!fint->is_wall(j)) rwall[t] = MAX(rwall[t], pair->cut[t][j]);
+          if (!fluid->is_wall(j)) rwall[t] = MAX(rwall[t], pair->cut[t][j]);
     // the window: the sensor, but at least two wall spacings (see body_stress)
     double dxw = 0.0, all = 0.0;
     for (int i = 0; i < atom->nlocal; i++)
-      if (fint->is_wall(atom->type[i]) && (atom->mask[i] & groupbit) &&
+      if (fluid->is_wall(atom->type[i]) && (atom->mask[i] & groupbit) &&
           (!body || (atom->mask[i] & body->groupbit)))
         dxw = MAX(dxw, pair->dx[atom->type[i]][atom->type[i]]);
     MPI_Allreduce(&dxw, &all, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -382,7 +382,7 @@ void FixRsphProbe::check_face()
   double dxw = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = type[i];
-    if (!fint->is_wall(t)) continue;
+    if (!fluid->is_wall(t)) continue;
     dxw = MAX(dxw, pair->dx[t][t]);
     for (int k = 0; k < nprobe; k++) {
       double r2 = 0.0;
@@ -452,13 +452,13 @@ void FixRsphProbe::sample(double time)
   const double *rho = atom->rho, *vol = atom->vfrac;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = type[i];
-    if (!(mask[i] & groupbit) || fint->is_wall(t) || pair->is_passive(i)) continue;
+    if (!(mask[i] & groupbit) || fluid->is_wall(t) || pair->is_passive(i)) continue;
     bool near = true;
     for (int a = 0; a < dim; a++)
       if (x[i][a] < lo[a] - Rmax || x[i][a] > hi[a] + Rmax) near = false;
     if (!near) continue;
     const double R = pair->cut[t][t];
-    const double p = fint->eos(t).pressure(rho[i]);
+    const double p = fluid->eos_of(t).pressure(rho[i]);
     for (int q = 0; q < npt; q++) {
       double r2 = 0.0;
       for (int a = 0; a < dim; a++) {
@@ -554,7 +554,7 @@ void FixRsphProbe::wall_pressure(const std::vector<double> &xyz, int per)
   const double *vol = atom->vfrac;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = type[i];
-    if (!(mask[i] & groupbit) || !fint->is_wall(t)) continue;
+    if (!(mask[i] & groupbit) || !fluid->is_wall(t)) continue;
     const double S = pair->wall_wetness(i);
     if (S <= 0.0) continue;
     bool near = true;
@@ -613,7 +613,7 @@ void FixRsphProbe::body_stress(bool spread)
   for (int i = 0; i < atom->nlocal; i++) {
     fnormal[i] = 0.0;
     const int t = type[i];
-    if (!fint->is_wall(t) || !(mask[i] & groupbit) || (body && !(mask[i] & bodybit))) continue;
+    if (!fluid->is_wall(t) || !(mask[i] & groupbit) || (body && !(mask[i] & bodybit))) continue;
     double s = 0.0, w = 0.0, d = 0.0;
     for (int a = 0; a < dim; a++) {
       const double r = x[i][a] - c0[a];

@@ -55,7 +55,7 @@ class FixRsphProbe : public Fix {
  private:
   std::string bodyid, filename;
   class FixRsphBody *body;
-  class FixRsphIntegrate *fint;
+  const struct RsphFluid *fluid;    // EOS per type and walls (the scheme's description)
   class PairRsph *pair;
   double origin[3], tangent[3], normal[3], binormal[3], length, width, diameter;
   std::vector<double> spos, wpos;    // probe coordinates along (and across) the face

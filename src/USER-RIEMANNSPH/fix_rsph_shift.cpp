@@ -7,11 +7,10 @@
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_rsph_integrate.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
-#include "pair_rsph.h"
+#include "rsph_scheme.h"
 #include "rsph_wall_normal.h"
 
 #include <cmath>
@@ -23,7 +22,7 @@ using namespace FixConst;
 /* fix ID group rsph/shift [mach M | uref U] [cap C] [surface L1] [near L2] */
 FixRsphShift::FixRsphShift(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mach(0.1), uref(-1.0), cap(0.25), lam_surface(0.55), lam_near(0.9),
-    pair(nullptr), fint(nullptr), maxshift(0.0)
+    fluid(nullptr), maxshift(0.0)
 {
   scalar_flag = 1;
   global_freq = 1;
@@ -47,6 +46,16 @@ FixRsphShift::FixRsphShift(LAMMPS *lmp, int narg, char **arg) :
   if (lam_near < lam_surface)
     error->all(FLERR, "fix rsph/shift: near ({}) must not be below surface ({})", lam_near,
                lam_surface);
+  // pair rsph calls transport_velocity() between its passes through the scheme's description
+  description = &RsphScheme::attach(lmp);
+  RsphScheme::add(description->transports, this);
+}
+
+FixRsphShift::~FixRsphShift()
+{
+  if (!description) return;
+  RsphScheme::remove(description->transports, this);
+  RsphScheme::detach(lmp);
 }
 
 int FixRsphShift::setmask()
@@ -56,16 +65,16 @@ int FixRsphShift::setmask()
 
 void FixRsphShift::init()
 {
-  pair = PairRsph::find(lmp, "fix rsph/shift");
-  fint = FixRsphIntegrate::find(lmp, "fix rsph/shift");
+  if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/shift requires pair_style rsph");
+  fluid = &description->fluid("fix rsph/shift");
   // only fluid particles are shifted: a wall particle, or one that fix rsph/integrate does not
   // move, in the group is a mistake in the group (the loop would skip it silently)
   tagint bad[2] = {MAXTAGINT, MAXTAGINT}, all[2];    // first wall atom, first not integrated
   const int *mask = atom->mask, *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (fint->is_wall(type[i])) bad[0] = MIN(bad[0], atom->tag[i]);
-    else if (!(mask[i] & fint->groupbit)) bad[1] = MIN(bad[1], atom->tag[i]);
+    if (fluid->is_wall(type[i])) bad[0] = MIN(bad[0], atom->tag[i]);
+    else if (!(mask[i] & fluid->groupbit)) bad[1] = MIN(bad[1], atom->tag[i]);
   }
   MPI_Allreduce(bad, all, 2, MPI_LMP_TAGINT, MPI_MIN, world);
   if (all[0] != MAXTAGINT)
@@ -79,28 +88,28 @@ void FixRsphShift::init()
                "fix rsph/shift: group {} holds atom {}, which is not in the group of fix "
                "rsph/integrate ({}) and does not move: shift only particles that fix "
                "rsph/integrate integrates",
-               group->names[igroup], all[1], group->names[fint->igroup]);
+               group->names[igroup], all[1], group->names[fluid->igroup]);
 }
 
-void FixRsphShift::transport_velocity()
+void FixRsphShift::transport_velocity(const RsphPass1 &p1)
 {
   const int dim = domain->dimension;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *type = atom->type;
   double **v = atom->v, **vest = atom->vest;
-  const double *lambda = pair->lambda;
-  double **gradc = pair->gradc, **normal = pair->normal;
+  const double *lambda = p1.lambda;
+  const double *const *gradc = p1.gradc, *const *normal = p1.normal;
   maxshift = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int t = type[i];
     // no shifting of the passive particles, nor next to them: the mass flux that shifting
     // drives into a passive particle would be lost (it takes its state by interpolation)
-    if (fint->is_wall(t) || pair->is_passive(i) || pair->nearpassive[i]) continue;
+    if (fluid->is_wall(t) || p1.is_passive(i) || p1.nearpassive[i]) continue;
     const double lam = lambda[i];
     if (lam < lam_surface) continue;
-    const double R = pair->support * pair->dx[t][t];
-    const double U = uref >= 0.0 ? uref : mach * fint->eos(t).c0;
+    const double R = p1.support * p1.dx[t][t];
+    const double U = uref >= 0.0 ? uref : mach * fluid->eos_of(t).c0;
     double dv[3] = {0.0, 0.0, 0.0};
     for (int a = 0; a < dim; a++) dv[a] = -U * R * gradc[i][a];
     if (lam < lam_near) {    // near the surface: tangential shifting only
@@ -109,7 +118,7 @@ void FixRsphShift::transport_velocity()
       for (int a = 0; a < dim; a++) dv[a] -= dn * normal[i][a];
     }
     // never towards a wall: the wall Riemann problem stops v at a wall, not the shift
-    if (pair->has_walls()) pair->wall_faces(i).keep_out(dv);
+    if (p1.faces) p1.faces[i].keep_out(dv);
     double s2 = 0.0, v2 = 0.0;
     for (int a = 0; a < dim; a++) s2 += dv[a] * dv[a], v2 += v[i][a] * v[i][a];
     const double smax = cap * sqrt(v2);

@@ -18,21 +18,23 @@ FixStyle(rsph/shift,FixRsphShift);
 #define LMP_FIX_RSPH_SHIFT_H
 
 #include "fix.h"
+#include "rsph_scheme.h"
 
 namespace LAMMPS_NS {
 
-class FixRsphShift : public Fix {
+class FixRsphShift : public Fix, public RsphTransport {
  public:
   FixRsphShift(class LAMMPS *, int, char **);
+  ~FixRsphShift() override;
   int setmask() override;
   void init() override;
   double compute_scalar() override;
-  void transport_velocity();    // adds dv to atom->vest for owned atoms of the group
+  void transport_velocity(const RsphPass1 &) override;    // adds dv to atom->vest (owned, group)
 
  private:
   double mach, uref, cap, lam_surface, lam_near;
-  class PairRsph *pair;
-  class FixRsphIntegrate *fint;
+  class RsphScheme *description = nullptr;
+  const struct RsphFluid *fluid;
   double maxshift;    // largest |dv| of the last call (this rank)
 };
 

@@ -10,9 +10,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_rsph_apr.h"
-#include "fix_rsph_integrate.h"
-#include "fix_rsph_shift.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -21,6 +18,7 @@
 #include "rsph_kernel.h"
 #include "rsph_linalg.h"
 #include "rsph_riemann.h"
+#include "rsph_scheme.h"
 #include "rsph_wall_normal.h"
 #include "update.h"
 
@@ -34,7 +32,7 @@ using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
 namespace {
-enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_SHEPARD, COMM_PASSIVE, COMM_FACE, COMM_WALLN, COMM_WFACES, COMM_WALLP };
+enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_FACE, COMM_WALLN, COMM_WFACES, COMM_WALLP };
 constexpr int WN = 3 * MAX_FACES;    // face directions per wall particle (rsph_wall_normal.h)
 constexpr int FACESET = sizeof(FaceSet) / sizeof(double);    // a fluid particle's faces, packed
 static_assert(sizeof(FaceSet) == FACESET * sizeof(double), "FaceSet packs into doubles");
@@ -60,8 +58,8 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   support = 0.0;
   limiter = Limiter::MINMOD;
   dx = cut = nullptr;
-  fint = nullptr;
-  fshift = nullptr;
+  fluid = nullptr;
+  transport = nullptr;
   nmax = 0;
   wall_tension = std::numeric_limits<double>::infinity();
   walldiv_mirror = 1;
@@ -70,7 +68,6 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   kinvR = kcoef = knorm = nullptr;
   acc = grad = gradc = normal = nullptr;
   nearpassive = nullptr;
-  mix_built = -1;
   wn_built = -1;
   any_wall = 0;
   want_wallp = wallp_on = 0;
@@ -79,8 +76,9 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   dim_ = 2;
   commstage = COMM_NONE;
   wall = nullptr;
-  apr = nullptr;
+  levels = nullptr;
   pflag = nullptr;
+  description = &RsphScheme::attach(lmp);
   comm_forward = ngrad_for(3) + 3;
   comm_reverse = nacc_for(3) + 1;
 }
@@ -88,6 +86,7 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
 PairRsph::~PairRsph()
 {
   if (copymode) return;
+  RsphScheme::detach(lmp);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -222,22 +221,20 @@ void PairRsph::init_style()
       !atom->style_match("rsph"))
     error->all(FLERR, "pair_style rsph requires atom_style rsph (found atom_style {})",
                atom->get_style());
-  fint = FixRsphIntegrate::find(lmp, "pair_style rsph");
-  auto fsh = modify->get_fix_by_style("^rsph/shift$");
-  if (fsh.size() > 1) error->all(FLERR, "Only one fix rsph/shift may be defined");
-  fshift = fsh.empty() ? nullptr : dynamic_cast<FixRsphShift *>(fsh[0]);
-  wall = fint->wall_flags();
+  fluid = &description->fluid("pair_style rsph");
+  transport = description->transport();
+  wall = fluid->wall.data();
   any_wall = 0;
   for (int t = 1; t <= atom->ntypes; t++) any_wall |= wall[t];
-  apr = FixRsphApr::find_optional(lmp);
+  levels = description->levels();
   lvl.assign(atom->ntypes + 1, 0);
-  if (apr)
-    for (int t = 1; t <= atom->ntypes; t++) lvl[t] = apr->level_of_type(t);
+  if (levels)
+    for (int t = 1; t <= atom->ntypes; t++) lvl[t] = levels->level_of_type(t);
   if ((int) wall_accel.size() != 3 * (atom->ntypes + 1)) wall_accel.assign(3 * (atom->ntypes + 1), 0.0);
 
   const int d = domain->dimension;
   dim_ = d;
-  const int nacc_now = nacc_for(d) + (apr ? 1 : 0);
+  const int nacc_now = nacc_for(d) + (levels ? 1 : 0);
   if (nacc_now != nacc) {    // a fix rsph/apr added or removed between runs: new row width
     free_peratom();
     nmax = 0;
@@ -248,8 +245,7 @@ void PairRsph::init_style()
   comm_reverse = MAX(nacc, FACESET);
   neighbor->add_request(this);
   // Neighbor::init sets its build count back to 0 at every run: a count kept from the last
-  // run could match again (run 0, then run N) and keep its pair list of the old atom order
-  mix_built = -1;
+  // run could match again (run 0, then run N) and keep its wall normals of the old atom order
   wn_built = -1;
 }
 
@@ -258,11 +254,6 @@ PairRsph *PairRsph::find(LAMMPS *lmp, const std::string &who)
   auto p = dynamic_cast<PairRsph *>(lmp->force->pair_match("rsph", 1, 0));
   if (!p) lmp->error->all(FLERR, "{} requires pair_style rsph", who);
   return p;
-}
-
-void PairRsph::set_wall_acceleration(int itype, const double *a)
-{
-  for (int c = 0; c < 3; c++) wall_accel[3 * itype + c] = a[c];
 }
 
 double PairRsph::init_one(int i, int j)
@@ -276,7 +267,7 @@ double PairRsph::init_one(int i, int j)
   // two refinement levels meet only in the interpolation of passive particles: the mean
   // spacing for neighbouring levels, twice the finer spacing beyond (a coarse particle deep
   // inside the finer boxes would otherwise list every fine particle within a coarse radius)
-  if (apr && i != j && lvl[i] >= 0 && lvl[j] >= 0 && lvl[i] != lvl[j])
+  if (levels && i != j && lvl[i] >= 0 && lvl[j] >= 0 && lvl[i] != lvl[j])
     dx[i][j] = MIN(0.5 * (dx[i][i] + dx[j][j]), 2.0 * MIN(dx[i][i], dx[j][j]));
   dx[j][i] = dx[i][j];
   cut[i][j] = cut[j][i] = support * dx[i][j];
@@ -318,8 +309,15 @@ template <int DIM> void PairRsph::dispatch()
   const int nall = atom->nlocal + atom->nghost;
   const int *type = atom->type;
   const double *rho = atom->rho;
-  pflag = apr ? apr->flags() : nullptr;
-  if (pflag) interpolate_passive<DIM>();
+  pflag = levels && levels->iflag >= 0 ? atom->ivector[levels->iflag] : nullptr;
+  // the walls of each body carry its acceleration over the step (fix rsph/body sets it)
+  for (const RsphWallMotion *b : description->bodies())
+    for (int t : b->types)
+      for (int c = 0; c < 3; c++) wall_accel[3 * t + c] = b->accel[c];
+  if (pflag) {
+    const RsphKernel k = {list, cutsq, cut, knorm};
+    levels->interpolate_passive(k);
+  }
   if (any_wall && wn_built != neighbor->ncalls) {
     wn_built = neighbor->ncalls;
     wall_normals<DIM>();
@@ -332,7 +330,7 @@ template <int DIM> void PairRsph::dispatch()
       pres[i] = csnd[i] = icsq[i] = 0.0;
       continue;
     }
-    const StiffenedEOS &e = fint->eos(t);
+    const StiffenedEOS &e = fluid->eos_of(t);
     pres[i] = e.pressure(rho[i]);
     csnd[i] = e.sound_speed(rho[i]);
     icsq[i] = 1.0 / (csnd[i] * csnd[i]);
@@ -409,7 +407,7 @@ template <int DIM, int NEWTON, int APR> void PairRsph::pass1()
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  const double *grav = fint->gravity;
+  const double *grav = fluid->gravity;
   // pass 1 also writes the compact list of the pairs inside the cutoff, so that
   // pass 2 does not test (and mispredict) the skin pairs again
   size_t total = 0;
@@ -586,7 +584,11 @@ template <int DIM> void PairRsph::finish_pass1()
     if (nn > 0.0)
       for (int a = 0; a < DIM; a++) normal[i][a] /= nn;
   }
-  if (fshift) fshift->transport_velocity();
+  if (transport) {
+    const RsphPass1 p1 = {lambda, gradc, normal, nearpassive, pflag, any_wall ? wfaces.data() : nullptr,
+                          dx, support};
+    transport->transport_velocity(p1);
+  }
   // no fluid particle moves on towards a wall's face once it is closer to it than a quarter
   // of its own spacing (the first fluid row sits at half a spacing at rest; from there the
   // part of the transport velocity towards the face is taken out gradually): the wall
@@ -613,7 +615,7 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  const double *grav = fint->gravity;
+  const double *grav = fluid->gravity;
   const bool wp = wallp_on;
   const Limiter lim = static_cast<Limiter>(LIM & 15);
   constexpr bool DLIM = (LIM >> 4) & 1;    // pair_style rsph dissipation limited
@@ -794,15 +796,6 @@ int PairRsph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
       for (int a = 0; a < WN; a++) buf[m++] = wnorm[WN * list[k] + a];
     return m;
   }
-  if (commstage == COMM_PASSIVE) {
-    for (int k = 0; k < n; k++) {
-      const int j = list[k];
-      buf[m++] = atom->rho[j];
-      for (int a = 0; a < 3; a++) buf[m++] = v[j][a];
-      for (int a = 0; a < 3; a++) buf[m++] = vest[j][a];
-    }
-    return m;
-  }
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     for (int c = 0; c < ngrad; c++) buf[m++] = grad[j][c];
@@ -822,14 +815,6 @@ void PairRsph::unpack_forward_comm(int n, int first, double *buf)
       for (int a = 0; a < WN; a++) wnorm[WN * i + a] = buf[m++];
     return;
   }
-  if (commstage == COMM_PASSIVE) {
-    for (int i = first; i < first + n; i++) {
-      atom->rho[i] = buf[m++];
-      for (int a = 0; a < 3; a++) v[i][a] = buf[m++];
-      for (int a = 0; a < 3; a++) vest[i][a] = buf[m++];
-    }
-    return;
-  }
   for (int i = first; i < first + n; i++) {
     for (int c = 0; c < ngrad; c++) grad[i][c] = buf[m++];
     vest[i][0] = buf[m++];
@@ -838,7 +823,7 @@ void PairRsph::unpack_forward_comm(int n, int first, double *buf)
   }
 }
 
-// pass-1 sums, or (COMM_SHEPARD) the 5 Shepard sums of the passive interpolation
+// pass-1 sums, wall faces, face distances or wall pressures
 int PairRsph::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
@@ -858,7 +843,7 @@ int PairRsph::pack_reverse_comm(int n, int first, double *buf)
     }
     return m;
   }
-  const int nc = commstage == COMM_SHEPARD ? 5 : nacc;
+  const int nc = nacc;
   for (int i = first; i < first + n; i++)
     for (int c = 0; c < nc; c++) buf[m++] = acc[i][c];
   return m;
@@ -884,121 +869,11 @@ void PairRsph::unpack_reverse_comm(int n, int *list, double *buf)
       for (int c = 0; c < 4; c++) facedist[4 * list[k] + c] = MAX(facedist[4 * list[k] + c], buf[m + c]);
     return;
   }
-  const int nc = commstage == COMM_SHEPARD ? 5 : nacc;
+  const int nc = nacc;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     for (int c = 0; c < nc; c++) acc[j][c] += buf[m++];
   }
-}
-
-/* passive particles of the refinement (fix rsph/apr) take rho and v from a
-   Shepard interpolation of the active fluid particles of any level around
-   them (the active particles of all levels tile the fluid once); W uses the
-   kernel of the type pair, i.e. the mean spacing of the two levels. A
-   passive particle with no active neighbour keeps its values. */
-template <int DIM> void PairRsph::interpolate_passive()
-{
-  const double *const *x = atom->x;
-  const double *const *v = atom->v;
-  const double *rho = atom->rho, *vol = atom->vfrac;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int newton = force->newton_pair;
-  const int nn = newton ? nall : nlocal;
-  for (int i = 0; i < nn; i++)
-    for (int c = 0; c < 5; c++) acc[i][c] = 0.0;
-  if (mix_built != neighbor->ncalls) {
-    mix_built = neighbor->ncalls;
-    mixrow.clear();
-    mixstart.assign(1, 0);
-    mixj.clear();
-    const int inum = list->inum;
-    const int *ilist = list->ilist, *numneigh = list->numneigh;
-    int **firstneigh = list->firstneigh;
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      if (wall[type[i]]) continue;
-      const int pi = pflag[i] & 1;
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      const size_t n0 = mixj.size();
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (wall[type[j]] || (pflag[j] & 1) == pi) continue;    // only active -> passive
-        mixj.push_back(j);
-      }
-      if (mixj.size() > n0) {
-        mixrow.push_back(i);
-        mixstart.push_back((int) mixj.size());
-      }
-    }
-  }
-  const int nrow = (int) mixrow.size();
-  for (int r = 0; r < nrow; r++) {
-    const int i = mixrow[r];
-    const int itype = type[i];
-    const double *cutsqi = cutsq[itype], *cuti = cut[itype];
-    const double *normi = knorm[itype];
-    const double xi[3] = {x[i][0], x[i][1], x[i][2]};
-    // W(|x_j - x_i|) of the type pair; 0 outside its support
-    auto kernel_at = [&](int j) {
-      const int jtype = type[j];
-      double rsq = 0.0;
-      for (int a = 0; a < DIM; a++) {
-        const double d = x[j][a] - xi[a];
-        rsq += d * d;
-      }
-      return rsq < cutsqi[jtype] ? wendland_w_normed(sqrt(rsq), cuti[jtype], normi[jtype]) : 0.0;
-    };
-    if (pflag[i] & 1) {
-      // passive i: its sums stay in registers through the row (each add in the order of
-      // the list, as a scatter to acc[i] would make them)
-      double s[5];
-      for (int c = 0; c < 5; c++) s[c] = acc[i][c];
-      for (int k = mixstart[r]; k < mixstart[r + 1]; k++) {
-        const int j = mixj[k];
-        const double wk = kernel_at(j);
-        if (wk == 0.0) continue;
-        const double w = wk * vol[j];
-        s[0] += w;
-        s[1] += w * rho[j];
-        for (int a = 0; a < DIM; a++) s[2 + a] += w * v[j][a];
-      }
-      for (int c = 0; c < 5; c++) acc[i][c] = s[c];
-    } else {
-      const double Vi = vol[i], rhoi = rho[i];
-      const double vi[3] = {v[i][0], v[i][1], v[i][2]};
-      for (int k = mixstart[r]; k < mixstart[r + 1]; k++) {
-        const int j = mixj[k];
-        if (!newton && j >= nlocal) continue;
-        const double wk = kernel_at(j);
-        if (wk == 0.0) continue;
-        const double w = wk * Vi;
-        double *sj = acc[j];
-        sj[0] += w;
-        sj[1] += w * rhoi;
-        for (int a = 0; a < DIM; a++) sj[2 + a] += w * vi[a];
-      }
-    }
-  }
-  if (newton) {
-    commstage = COMM_SHEPARD;
-    comm->reverse_comm(this);
-  }
-  double **vv = atom->v, **vest = atom->vest;
-  double *rr = atom->rho, *m = atom->rmass;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(pflag[i] & 1) || wall[type[i]]) continue;
-    const double *s = acc[i];
-    if (s[0] <= 0.0) continue;
-    rr[i] = s[1] / s[0];
-    m[i] = rr[i] * vol[i];
-    for (int a = 0; a < DIM; a++) vv[i][a] = vest[i][a] = s[2 + a] / s[0];
-  }
-  commstage = COMM_PASSIVE;
-  comm->forward_comm(this);
-  commstage = COMM_NONE;
 }
 
 /* how far each fluid particle is past a wall's face, in wall spacings. Against each wall

@@ -60,9 +60,6 @@ class PairRsph : public Pair {
   double **normal;   // renormalised -L grad C, points out of the fluid
   int *nearpassive;  // 1: a passive particle of the same level is within the kernel (fix rsph/apr)
 
-  // acceleration of the walls of a type (set by fix rsph/body): the mirrored pressure is
-  // continued into the wall with g - a_w
-  void set_wall_acceleration(int itype, const double *a);
   // the pair style of this LAMMPS if it is rsph; an error naming 'who' otherwise
   static PairRsph *find(class LAMMPS *lmp, const std::string &who);
   // passive particles of adaptive refinement (fix rsph/apr): interpolated, not integrated
@@ -87,8 +84,9 @@ class PairRsph : public Pair {
 
  protected:
   RiemannSPH::Limiter limiter;
-  class FixRsphIntegrate *fint;
-  class FixRsphShift *fshift;
+  class RsphScheme *description;          // the scene's types, walls, levels, bodies
+  const struct RsphFluid *fluid;           // EOS per type, walls, gravity
+  class RsphTransport *transport;          // fix rsph/shift between the passes, or nullptr
   int nmax;
   double *pres, *csnd, *icsq;    // pressure, sound speed, 1/c^2: owned + ghost
   double **kinvR, **kcoef, **knorm;    // kernel constants per type pair
@@ -97,17 +95,12 @@ class PairRsph : public Pair {
   int nacc, ngrad, commstage, dim_;
   std::vector<double> facedist;    // count_past_walls: per atom, distance past a face, behind
   const int *wall;
-  class FixRsphApr *apr;
+  class RsphLevels *levels;    // the refinement (fix rsph/apr), nullptr without one
   const int *pflag;               // fix rsph/apr flags (owned + ghost), nullptr without refinement
   std::vector<int> lvl;           // refinement level of each atom type (pairs of two levels skip)
-  std::vector<double> wall_accel;    // 3 per type
+  std::vector<double> wall_accel;    // 3 per type: the mirrored pressure is continued into
+                                     // the wall with g - a_w (fix rsph/body's acceleration)
   std::vector<int> cjlist, cjstart;    // pairs inside the cutoff, written by pass 1
-  // the active-passive fluid pairs of the neighbour list, the only ones the passive
-  // interpolation reads: rows mixrow (atom i) with partners mixj[mixstart[r]..mixstart[r+1]),
-  // in list order. Rebuilt with the list: the flags change only where it is rebuilt
-  // (fix rsph/apr refines in pre_exchange)
-  std::vector<int> mixrow, mixstart, mixj;
-  bigint mix_built;    // neighbor->ncalls when the list was made (-1: make it at the next call)
   // face directions of each wall particle (owned + ghost, MAX_FACES x 3 per atom, out of
   // the wall; zero rows: none),
   // rsph_wall_normal.h; made afresh with the neighbour list (walls are rigid, but atoms
@@ -125,7 +118,6 @@ class PairRsph : public Pair {
   void grow();
   void free_peratom();
   template <int DIM> void finish_pass1();
-  template <int DIM> void interpolate_passive();
   template <int DIM, int NEWTON, int APR> void pass1();
   template <int DIM, int NEWTON, int LIM> void pass2();
   template <int DIM> void dispatch();
