@@ -30,7 +30,7 @@ ComputeRsphAtom::~ComputeRsphAtom()
 
 void ComputeRsphAtom::init()
 {
-  pair = PairRsph::find(lmp, "compute rsph/atom");
+  pair = PairRsph::require(lmp, "compute rsph/atom");
   fluid = &RsphScheme::of(lmp).fluid("compute rsph/atom");
   // columns 4-5 (p*_w of wall particles and its weight) cost the pair a reverse communication per step: asked
   // for only where the group holds wall particles

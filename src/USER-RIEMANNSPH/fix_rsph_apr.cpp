@@ -9,14 +9,12 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_rsph_body.h"
 #include "force.h"
 #include "group.h"
 #include "math_const.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "update.h"
 
 #include "rsph_kernel.h"
@@ -173,11 +171,11 @@ void FixRsphApr::init()
   // Neighbor::init sets its build count back to 0 at every run: a count kept from the last
   // run could match again (run 0, then run N) and keep its pair list of the old atom order
   mix_built = -1;
-  // the spacings and the kernel support of pair rsph, through its extract()
-  if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/apr requires pair_style rsph");
-  int d2, d0;
-  double **pdx = (double **) force->pair->extract("dx", d2);
-  const double support = *(double *) force->pair->extract("support", d0);
+  // the spacings and the kernel support of pair rsph, in the scheme's description since its init
+  if (!force->pair_match("rsph", 1, 0) || !description->spacing)
+    error->all(FLERR, "fix rsph/apr requires pair_style rsph");
+  const double *const *pdx = description->spacing;
+  const double support = description->support;
   fluid = &description->fluid("fix rsph/apr");
   dxl.assign(nlevel, 0.0);
   for (int l = 0; l < nlevel; l++) {
@@ -197,7 +195,7 @@ void FixRsphApr::init()
     b.buffer = buffer_factor * support * dxl[l - 1] + support * dxl[l];
     b.body = nullptr;
     if (!b.bodyid.empty()) {
-      b.body = dynamic_cast<FixRsphBody *>(modify->get_fix_by_id(b.bodyid));
+      b.body = dynamic_cast<RsphBody *>(modify->get_fix_by_id(b.bodyid));
       if (!b.body)
         error->all(FLERR, "fix rsph/apr: box {} rides on '{}', which is not a fix rsph/body", l,
                    b.bodyid);

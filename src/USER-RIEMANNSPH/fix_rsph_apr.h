@@ -66,7 +66,7 @@ class FixRsphApr : public Fix, public RsphLevels {
     double ca, sa;             // its cosine and sine
     double vel[3];
     std::string bodyid;
-    class FixRsphBody *body;
+    class RsphBody *body;
     double buffer;             // width of the buffer around the box (level l particles)
   };
   std::vector<int> types;      // atom type of each level

@@ -29,7 +29,7 @@ using namespace FixConst;
 FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ref_set(false), ref_init(false), description(nullptr), nmax(0), xstart(nullptr)
 {
-  for (int a = 0; a < 3; a++) ref[a] = ref0[a] = ref_user[a] = ref_first[a] = motion.accel[a] = vel[a] = 0.0;
+  for (int a = 0; a < 3; a++) ref[a] = ref0[a] = ref_user[a] = ref_first[a] = accel[a] = vel[a] = 0.0;
   vector_flag = 1;
   size_vector = 6;
   global_freq = 1;
@@ -37,7 +37,7 @@ FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   for (int a = 0; a < 3; a++) vvar[a] = -1, vconst[a] = vel[a] = ref[a] = ref0[a] = ref_user[a] = 0.0;
   for (int a = 0; a < 6; a++) fm[a] = 0.0;
-  motion.accel[0] = motion.accel[1] = motion.accel[2] = 0.0;
+  accel[0] = accel[1] = accel[2] = 0.0;
   bool have_vel = false;
   int iarg = 3;
   while (iarg < narg) {
@@ -63,13 +63,13 @@ FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix rsph/body: the z velocity must be 0 in 2D");
   // pair rsph reads the body's wall types and their acceleration from the scheme's description
   description = &RsphScheme::attach(lmp);
-  RsphScheme::add(description->movers, &motion);
+  RsphScheme::add(description->movers, this);
 }
 
 FixRsphBody::~FixRsphBody()
 {
   if (description) {
-    RsphScheme::remove(description->movers, &motion);
+    RsphScheme::remove(description->movers, this);
     RsphScheme::detach(lmp);
   }
   memory->destroy(xstart);
@@ -106,9 +106,9 @@ void FixRsphBody::init()
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) mine[atom->type[i]] = 1;
   MPI_Allreduce(mine.data(), all.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
-  motion.types.clear();
+  types.clear();
   for (int t = 1; t <= atom->ntypes; t++)
-    if (all[t]) motion.types.push_back(t);
+    if (all[t]) types.push_back(t);
 }
 
 void FixRsphBody::setup(int vflag)
@@ -137,7 +137,7 @@ void FixRsphBody::setup(int vflag)
     ref_init = true;
   }
   evaluate(vel);    // at setup LAMMPS's clock reads t_n
-  for (int a = 0; a < 3; a++) motion.accel[a] = 0.0;
+  for (int a = 0; a < 3; a++) accel[a] = 0.0;
   // body particles carry the body velocity from the start
   double **v = atom->v, **vest = atom->vest;
   for (int i = 0; i < atom->nlocal; i++)
@@ -167,7 +167,7 @@ void FixRsphBody::begin_step()
 {
   double vend[3];
   evaluate(vend);
-  for (int a = 0; a < 3; a++) motion.accel[a] = (vend[a] - vel[a]) / update->dt;
+  for (int a = 0; a < 3; a++) accel[a] = (vend[a] - vel[a]) / update->dt;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(xstart);
@@ -187,8 +187,8 @@ void FixRsphBody::place(double h)
   double **x = atom->x, **v = atom->v, **vest = atom->vest;
   double vh[3], dxh[3];
   for (int a = 0; a < 3; a++) {
-    vh[a] = vel[a] + h * motion.accel[a];
-    dxh[a] = h * vel[a] + 0.5 * h * h * motion.accel[a];
+    vh[a] = vel[a] + h * accel[a];
+    dxh[a] = h * vel[a] + 0.5 * h * h * accel[a];
   }
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)

@@ -26,7 +26,7 @@ FixStyle(rsph/body,FixRsphBody);
 
 namespace LAMMPS_NS {
 
-class FixRsphBody : public Fix {
+class FixRsphBody : public Fix, public RsphBody {
  public:
   FixRsphBody(class LAMMPS *, int, char **);
   ~FixRsphBody() override;
@@ -39,13 +39,13 @@ class FixRsphBody : public Fix {
   void restart(char *) override;
 
   // called by fix rsph/integrate within each step
-  void begin_step();         // positions at t_n, acceleration over the step
-  void place(double h);      // move to t_n + h
+  void begin_step() override;         // positions at t_n, acceleration over the step
+  void place(double h) override;      // move to t_n + h
   void evaluate(double *v);  // prescribed velocity at LAMMPS's current time
   const double *velocity() const { return vel; }
   // displacement of the body since its first setup (probes and refinement boxes ride on
   // it); zero before that setup, since fix rsph/apr refines in setup_pre_exchange, earlier
-  void displacement(double *d) const
+  void displacement(double *d) const override
   {
     for (int a = 0; a < 3; a++) d[a] = ref_init ? ref[a] - ref_first[a] : 0.0;
   }
@@ -56,7 +56,6 @@ class FixRsphBody : public Fix {
   double vconst[3], vel[3];
   double ref[3], ref0[3], ref_user[3], ref_first[3];    // moment reference now, at t_n, as given
   bool ref_set, ref_init;
-  RsphWallMotion motion;     // the wall types of this body and its acceleration over the step
   class RsphScheme *description;
   double fm[6];
   int nmax;

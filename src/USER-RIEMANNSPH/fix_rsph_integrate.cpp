@@ -4,8 +4,6 @@
 
 #include "fix_rsph_integrate.h"
 
-#include "fix_rsph_body.h"
-
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
@@ -194,11 +192,10 @@ void FixRsphIntegrate::init()
     error->all(FLERR, "fix rsph/integrate requires atom_style rsph (found atom_style {})",
                atom->get_style());
   if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/integrate requires pair_style rsph");
-  pair = PairRsph::find(lmp, "fix rsph/integrate");
+  pair = PairRsph::require(lmp, "fix rsph/integrate");
   if (modify->get_fix_by_style("^rsph/integrate$").size() > 1)
     error->all(FLERR, "Only one fix rsph/integrate may be defined");
-  bodies.clear();
-  for (auto f : modify->get_fix_by_style("^rsph/body$")) bodies.push_back(dynamic_cast<FixRsphBody *>(f));
+  bodies = description->bodies();
 
   // every fluid type present in the group needs an EOS
   int missing = 0;

@@ -51,7 +51,7 @@ class FixRsphIntegrate : public Fix {
   std::string failfile;    // restart file of the last good step when the state goes bad
   RsphFluid fluid_;    // EOS, walls, gravity: registered in the scheme's description
   class RsphScheme *description;
-  std::vector<class FixRsphBody *> bodies;    // placed at every stage time
+  std::vector<class RsphBody *> bodies;    // fix rsph/body: placed at every stage time
 
   int nmax;
   double **x0, *vol0, *m0, **mom0;    // state at the start of the step

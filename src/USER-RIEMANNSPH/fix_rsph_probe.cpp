@@ -8,7 +8,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_rsph_body.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -251,10 +250,11 @@ void FixRsphProbe::init()
   body = nullptr;
   if (!bodyid.empty()) {
     auto f = modify->get_fix_by_id(bodyid);
-    body = dynamic_cast<FixRsphBody *>(f);
+    body = dynamic_cast<RsphBody *>(f);
+    if (body) bodybit = f->groupbit;
     if (!body) error->all(FLERR, "fix rsph/probe: body {} is not a fix rsph/body", bodyid);
   }
-  pair = PairRsph::find(lmp, "fix rsph/probe");
+  pair = PairRsph::require(lmp, "fix rsph/probe");
   fluid = &RsphScheme::of(lmp).fluid("fix rsph/probe");
   if (want_pstar) pair->request_wall_pressure();
 
@@ -278,7 +278,7 @@ void FixRsphProbe::init()
     double dxw = 0.0, all = 0.0;
     for (int i = 0; i < atom->nlocal; i++)
       if (fluid->is_wall(atom->type[i]) && (atom->mask[i] & groupbit) &&
-          (!body || (atom->mask[i] & body->groupbit)))
+          (!body || (atom->mask[i] & bodybit)))
         dxw = MAX(dxw, pair->dx[atom->type[i]][atom->type[i]]);
     MPI_Allreduce(&dxw, &all, 1, MPI_DOUBLE, MPI_MAX, world);
     if (all == 0.0)
@@ -609,7 +609,6 @@ void FixRsphProbe::body_stress(bool spread)
   std::vector<double> loc(nprobe, 0.0);
   double **x = atom->x, **f = atom->f;
   const int *type = atom->type, *mask = atom->mask;
-  const int bodybit = body ? body->groupbit : 0;
   for (int i = 0; i < atom->nlocal; i++) {
     fnormal[i] = 0.0;
     const int t = type[i];

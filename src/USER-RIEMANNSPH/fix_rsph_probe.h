@@ -54,7 +54,8 @@ class FixRsphProbe : public Fix {
 
  private:
   std::string bodyid, filename;
-  class FixRsphBody *body;
+  class RsphBody *body;    // fix rsph/body, or nullptr
+  int bodybit = 0;         // its group
   const struct RsphFluid *fluid;    // EOS per type and walls (the scheme's description)
   class PairRsph *pair;
   double origin[3], tangent[3], normal[3], binormal[3], length, width, diameter;

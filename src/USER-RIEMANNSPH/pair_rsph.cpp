@@ -86,6 +86,7 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
 PairRsph::~PairRsph()
 {
   if (copymode) return;
+  description->spacing = nullptr;
   RsphScheme::detach(lmp);
   if (allocated) {
     memory->destroy(setflag);
@@ -222,6 +223,8 @@ void PairRsph::init_style()
     error->all(FLERR, "pair_style rsph requires atom_style rsph (found atom_style {})",
                atom->get_style());
   fluid = &description->fluid("pair_style rsph");
+  description->spacing = dx;
+  description->support = support;
   transport = description->transport();
   wall = fluid->wall.data();
   any_wall = 0;
@@ -249,7 +252,7 @@ void PairRsph::init_style()
   wn_built = -1;
 }
 
-PairRsph *PairRsph::find(LAMMPS *lmp, const std::string &who)
+PairRsph *PairRsph::require(LAMMPS *lmp, const std::string &who)
 {
   auto p = dynamic_cast<PairRsph *>(lmp->force->pair_match("rsph", 1, 0));
   if (!p) lmp->error->all(FLERR, "{} requires pair_style rsph", who);
@@ -311,7 +314,7 @@ template <int DIM> void PairRsph::dispatch()
   const double *rho = atom->rho;
   pflag = levels && levels->iflag >= 0 ? atom->ivector[levels->iflag] : nullptr;
   // the walls of each body carry its acceleration over the step (fix rsph/body sets it)
-  for (const RsphWallMotion *b : description->bodies())
+  for (const RsphBody *b : description->bodies())
     for (int t : b->types)
       for (int c = 0; c < 3; c++) wall_accel[3 * t + c] = b->accel[c];
   if (pflag) {

@@ -61,7 +61,7 @@ class PairRsph : public Pair {
   int *nearpassive;  // 1: a passive particle of the same level is within the kernel (fix rsph/apr)
 
   // the pair style of this LAMMPS if it is rsph; an error naming 'who' otherwise
-  static PairRsph *find(class LAMMPS *lmp, const std::string &who);
+  static PairRsph *require(class LAMMPS *lmp, const std::string &who);
   // passive particles of adaptive refinement (fix rsph/apr): interpolated, not integrated
   bool is_passive(int i) const { return pflag && (pflag[i] & 1); }
   // the faces of the walls in the kernel of fluid particle i (directions into them and its

@@ -6,10 +6,13 @@
                     integrated (fix rsph/integrate's arguments)
      RsphLevels     the refinement level of each atom type, the per-atom
                     flags and the passive particles' interpolation (fix rsph/apr)
-     RsphWallMotion the wall types of a body and their acceleration over
-                    the step (fix rsph/body)
+     RsphBody       a rigid body of wall particles: its wall types and their
+                    acceleration over the step, its placement at a stage time,
+                    its displacement (fix rsph/body)
      RsphTransport  the transport velocity, made between the pair style's
                     two passes (fix rsph/shift)
+     spacing        the particle spacing per type pair and the kernel support
+                    R/dx (pair rsph's pair_coeff and pair_style)
    Each style that owns a part registers it here in its constructor and
    takes it back in its destructor; one RsphScheme per LAMMPS instance,
    made on first use and gone with the last style that uses it.
@@ -58,9 +61,18 @@ class RsphLevels {
   ~RsphLevels() = default;
 };
 
-struct RsphWallMotion {
+class RsphBody {
+ public:
   std::vector<int> types;                  // the wall types of the body
-  double accel[3] = {0.0, 0.0, 0.0};       // its acceleration over the step
+  double accel[3] = {0.0, 0.0, 0.0};       // its acceleration over the step (pair rsph)
+  // called by fix rsph/integrate within each step
+  virtual void begin_step() = 0;           // positions at t_n, acceleration over the step
+  virtual void place(double h) = 0;        // move to t_n + h
+  // displacement since its first setup (probes and refinement boxes ride on it)
+  virtual void displacement(double *d) const = 0;
+
+ protected:
+  ~RsphBody() = default;
 };
 
 // what pass 1 of pair rsph leaves for the transport velocity (owned atoms)
@@ -125,18 +137,24 @@ class RsphScheme {
     if (transports.size() > 1) lmp->error->all(FLERR, "Only one fix rsph/shift may be defined");
     return transports.empty() ? nullptr : transports[0];
   }
-  const std::vector<const RsphWallMotion *> &bodies() const { return movers; }
+  const std::vector<RsphBody *> &bodies() const { return movers; }
 
   // a style adds its part in its constructor and takes it out in its destructor
-  template <class T> static void add(std::vector<T> &v, typename std::vector<T>::value_type p) { v.push_back(p); }
+  template <class T> static void add(std::vector<T> &v, typename std::vector<T>::value_type p)
+  {
+    v.push_back(p);
+  }
   template <class T> static void remove(std::vector<T> &v, typename std::vector<T>::value_type p)
   {
     v.erase(std::remove(v.begin(), v.end(), p), v.end());
   }
+  // pair rsph's spacing per type pair and support R/dx, set in its init_style (nullptr before)
+  const double *const *spacing = nullptr;
+  double support = 0.0;
   std::vector<const RsphFluid *> fluids;
   std::vector<RsphLevels *> refinements;
   std::vector<RsphTransport *> transports;
-  std::vector<const RsphWallMotion *> movers;
+  std::vector<RsphBody *> movers;
 
  private:
   LAMMPS *lmp = nullptr;
