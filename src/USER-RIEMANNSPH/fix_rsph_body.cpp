@@ -8,15 +8,15 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_rsph_integrate.h"
 #include "force.h"
-#include "pair_rsph.h"
 #include "group.h"
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
 #include "variable.h"
+
+#include "rsph_scheme.h"
 
 #include <cmath>
 #include <cstring>
@@ -27,7 +27,7 @@ using namespace FixConst;
 /* fix ID group rsph/body vel vx vy vz [ref x y z]
    vx, vy, vz: numbers or v_name (equal-style variables) */
 FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), ref_set(false), ref_init(false), pair(nullptr), nmax(0), xstart(nullptr)
+    Fix(lmp, narg, arg), ref_set(false), ref_init(false), description(nullptr), nmax(0), xstart(nullptr)
 {
   for (int a = 0; a < 3; a++) ref[a] = ref0[a] = ref_user[a] = ref_first[a] = accel[a] = vel[a] = 0.0;
   vector_flag = 1;
@@ -61,10 +61,17 @@ FixRsphBody::FixRsphBody(LAMMPS *lmp, int narg, char **arg) :
   if (!have_vel) error->all(FLERR, "fix rsph/body needs 'vel vx vy vz' (numbers or v_name)");
   if (domain->dimension == 2 && (vconst[2] != 0.0 || !vstr[2].empty()))
     error->all(FLERR, "fix rsph/body: the z velocity must be 0 in 2D");
+  // pair rsph reads the body's wall types and their acceleration from the scheme's description
+  description = &RsphScheme::attach(lmp);
+  RsphScheme::add(description->movers, this);
 }
 
 FixRsphBody::~FixRsphBody()
 {
+  if (description) {
+    RsphScheme::remove(description->movers, this);
+    RsphScheme::detach(lmp);
+  }
   memory->destroy(xstart);
 }
 
@@ -84,16 +91,16 @@ void FixRsphBody::init()
     if (!input->variable->equalstyle(vvar[a]))
       error->all(FLERR, "fix rsph/body: velocity variable v_{} must be equal-style", vstr[a]);
   }
-  auto fint = FixRsphIntegrate::find(lmp, "fix rsph/body");
+  const RsphFluid &fluid = description->fluid("fix rsph/body");
   int bad = 0;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && !fint->is_wall(atom->type[i])) bad = 1;
+    if ((atom->mask[i] & groupbit) && !fluid.is_wall(atom->type[i])) bad = 1;
   int any = 0;
   MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
     error->all(FLERR, "fix rsph/body: group {} holds atoms of a non-wall type: declare the body's "
                "types with 'wall' in fix rsph/integrate", group->names[igroup]);
-  pair = PairRsph::find(lmp, "fix rsph/body");
+  if (!force->pair_match("rsph", 1, 0)) error->all(FLERR, "fix rsph/body requires pair_style rsph");
   // the wall types of this body: they carry its acceleration in the wall condition
   std::vector<int> mine(atom->ntypes + 1, 0), all(atom->ntypes + 1, 0);
   for (int i = 0; i < atom->nlocal; i++)
@@ -131,8 +138,6 @@ void FixRsphBody::setup(int vflag)
   }
   evaluate(vel);    // at setup LAMMPS's clock reads t_n
   for (int a = 0; a < 3; a++) accel[a] = 0.0;
-  if (pair)
-    for (int t : types) pair->set_wall_acceleration(t, accel);
   // body particles carry the body velocity from the start
   double **v = atom->v, **vest = atom->vest;
   for (int i = 0; i < atom->nlocal; i++)
@@ -163,8 +168,6 @@ void FixRsphBody::begin_step()
   double vend[3];
   evaluate(vend);
   for (int a = 0; a < 3; a++) accel[a] = (vend[a] - vel[a]) / update->dt;
-  if (pair)
-    for (int t : types) pair->set_wall_acceleration(t, accel);
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(xstart);
