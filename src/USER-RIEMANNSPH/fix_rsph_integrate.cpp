@@ -323,13 +323,22 @@ void FixRsphIntegrate::setup(int /*vflag*/)
   }
 }
 
-double FixRsphIntegrate::cfl_limit_dt()
+// the CFL step, and with state_good the fast state check (see state_ok) in the same pass over
+// the particles and the same reduction: one loop and one collective per step for both
+double FixRsphIntegrate::cfl_limit_dt(bool *state_good)
 {
-  double dtmin = 1e300;
-  const int *type = atom->type;
-  double **v = atom->v, *rho = atom->rho;
+  double dtmin = 1e300, z = 0.0, pmin = 1.0;
+  const int *type = atom->type, *mask = atom->mask;
+  double **x = atom->x, **v = atom->v, *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
   double **cut = force->pair->cutsq;
   for (int i = 0; i < atom->nlocal; i++) {
+    if (state_good && (mask[i] & groupbit)) {
+      z += 0.0 * (x[i][0] + x[i][1] + x[i][2]) + 0.0 * (v[i][0] + v[i][1] + v[i][2]);
+      if (!fluid_.wall[type[i]]) {
+        z += 0.0 * (rho[i] + vol[i] + m[i]);
+        pmin = MIN(pmin, MIN(rho[i], MIN(vol[i], m[i])));
+      }
+    }
     if (!integrated(i)) continue;
     const int t = type[i];
     const double R = sqrt(cut[t][t]);
@@ -337,10 +346,11 @@ double FixRsphIntegrate::cfl_limit_dt()
     const double vv = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     dtmin = MIN(dtmin, cfl * R / (c + vv));
   }
-  double all;
-  MPI_Allreduce(&dtmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
-  last_dt_limit = all;
-  return all;
+  double in[2] = {dtmin, (z == 0.0 && pmin > 0.0) ? 1.0 : 0.0}, all[2];
+  MPI_Allreduce(in, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  last_dt_limit = all[0];
+  if (state_good) *state_good = all[1] > 0.5;
+  return all[0];
 }
 
 // fast pass: a sum of 0*value is NaN exactly where a value is NaN or infinite (a plain,
@@ -634,7 +644,9 @@ void FixRsphIntegrate::final_integrate()
 
 void FixRsphIntegrate::end_of_step()
 {
-  check_state(false);
+  bool good = true;
+  const double limit = cfl_limit_dt(&good);
+  if (!good) check_state(false);    // stops the run (after a restart file)
   if (wallcheck && update->ntimestep % wallcheck == 0) {
     past_walls = pair->count_past_walls();
     if (past_walls != past_warned && past_walls > 0 && comm->me == 0)
@@ -643,7 +655,6 @@ void FixRsphIntegrate::end_of_step()
                      past_walls);
     past_warned = past_walls;
   }
-  const double limit = cfl_limit_dt();
   if (!adaptive) {
     if (update->dt > limit * (1.0 + 1e-12))
       error->all(FLERR,

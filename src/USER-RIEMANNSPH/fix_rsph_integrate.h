@@ -40,7 +40,7 @@ class FixRsphIntegrate : public Fix {
   double compute_scalar() override;
   double compute_vector(int) override;
 
-  double cfl_limit_dt();    // largest stable dt now (collective)
+  double cfl_limit_dt(bool *state_good = nullptr);    // largest stable dt now (collective)
 
  private:
   enum Scheme { EULER, RK2, RK4 };

@@ -15,6 +15,33 @@ from riemannsph import probes
 RHO, G = 1000.0, 9.81
 PLATE_PROBE = "fix {id} all rsph/probe body body edge 0.1 0.0 0 tangent 1 0 0 normal 0 -1 0 length 0.2 "
 
+# a 3D plate (type 2, a body at rest) 4 x 3 x 4 spacings on still water, its face y = 0 from
+# x = 0.02 to 0.06 and z = 0.02 to 0.06; a probe fix 'pr' on that face takes PROBES3D + its probes
+PLATE3D = """
+units si
+dimension 3
+boundary p f p
+atom_style rsph
+atom_modify map array
+lattice sc 0.01 origin 0.5 0.5 0.5
+region box block 0 8 -5 5 0 8
+create_box 2 box
+region water block 0 8 -4 0 0 8
+region plate block 2 6 0 3 2 6
+create_atoms 1 region water
+create_atoms 2 region plate
+group plate region plate
+set group all sph/rho 1001
+set group all volume 1e-6
+pair_style rsph
+pair_coeff * * 0.01
+neighbor 0.003 bin
+neigh_modify exclude type 2 2
+fix int all rsph/integrate eos 1 1000 20 7 0 wall 2
+fix body plate rsph/body vel 0 0 0
+"""
+PROBES3D = "fix pr all rsph/probe body body edge 0.02 0 0.04 tangent 1 0 0 normal 0 -1 0 length 0.04 width 0.04 "
+
 
 def floor_tank(dx=0.025, H=0.5, W=0.5, c0=30.0, probes=""):
     """A still water column H x W on a floor that is a body (type 3, fix body, at rest; it also
@@ -84,28 +111,7 @@ def test_row_in_3d_takes_its_offset(tmp_path):
     f = tmp_path / "p.dat"
     L = open_lammps()
     L.commands_string(f"""
-units si
-dimension 3
-boundary p f p
-atom_style rsph
-atom_modify map array
-lattice sc 0.01 origin 0.5 0.5 0.5
-region box block 0 8 -5 5 0 8
-create_box 2 box
-region water block 0 8 -4 0 0 8
-region plate block 2 6 0 3 2 6
-create_atoms 1 region water
-create_atoms 2 region plate
-group plate region plate
-set group all sph/rho 1001
-set group all volume 1e-6
-pair_style rsph
-pair_coeff * * 0.01
-neighbor 0.003 bin
-neigh_modify exclude type 2 2
-fix int all rsph/integrate eos 1 1000 20 7 0 wall 2
-fix body plate rsph/body vel 0 0 0
-fix pr all rsph/probe body body edge 0.02 0 0.04 tangent 1 0 0 normal 0 -1 0 length 0.04 width 0.04 &
+{PLATE3D}{PROBES3D}&
     probes row 0.01 0.03 0.01 0.005 probes 1 0.02 -0.01 file {f}
 run 0
 """)

@@ -9,7 +9,7 @@ import pytest
 
 from conftest import LMP, PLUGIN, child_env, error_of, open_lammps
 from test_body_probe import BASE, p_eos
-from test_probe_anywhere import PLATE_PROBE, floor_tank
+from test_probe_anywhere import PLATE3D, PLATE_PROBE, PROBES3D, floor_tank
 
 from riemannsph import probes
 from riemannsph.scenes import PlateScene
@@ -140,28 +140,7 @@ def test_pbody_on_a_3d_face(tmp_path):
     rows = " ".join(f"row 0 0.04 0.0025 {w:.6g}" for w in np.linspace(-0.02, 0.02, 17))
     L = open_lammps()
     L.commands_string(f"""
-units si
-dimension 3
-boundary p f p
-atom_style rsph
-atom_modify map array
-lattice sc 0.01 origin 0.5 0.5 0.5
-region box block 0 8 -5 5 0 8
-create_box 2 box
-region water block 0 8 -4 0 0 8
-region plate block 2 6 0 3 2 6
-create_atoms 1 region water
-create_atoms 2 region plate
-group plate region plate
-set group all sph/rho 1001
-set group all volume 1e-6
-pair_style rsph
-pair_coeff * * 0.01
-neighbor 0.003 bin
-neigh_modify exclude type 2 2
-fix int all rsph/integrate eos 1 1000 20 7 0 wall 2
-fix body plate rsph/body vel 0 0 0
-fix pr all rsph/probe body body edge 0.02 0 0.04 tangent 1 0 0 normal 0 -1 0 length 0.04 width 0.04 &
+{PLATE3D}{PROBES3D}&
     probes {rows} pbody yes file {f}
 run 0
 """)

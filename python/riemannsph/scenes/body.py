@@ -24,15 +24,14 @@ def _inside_polygon(p, poly):
 
 
 def _thin_out(pts, min_dist):
-    """pts with every point closer than min_dist to an earlier one dropped (grid hash)"""
-    keep, cells = [], {}
-    for i, p in enumerate(pts):
-        key = tuple(np.floor(p / min_dist).astype(int))
-        near = [tuple(k) for k in np.array(key) + np.array(np.meshgrid(*[[-1, 0, 1]] * len(p))).reshape(len(p), -1).T]
-        if any(np.linalg.norm(pts[j] - p) < min_dist for k in near for j in cells.get(k, ())):
-            continue
-        cells.setdefault(key, []).append(i)
-        keep.append(i)
+    """pts with every point closer than min_dist to an earlier kept one dropped"""
+    from scipy.spatial import cKDTree
+    keep = np.ones(len(pts), bool)
+    tree = cKDTree(pts)
+    for i in range(len(pts)):
+        if keep[i]:
+            near = np.array(tree.query_ball_point(pts[i], min_dist * (1 - 1e-12)), dtype=int)
+            keep[near[near > i]] = False
     return pts[keep]
 
 
