@@ -4,7 +4,7 @@ one command so that machine noise hits both alike.
 
 Reported per case: particle-steps/s, force evaluations/s, pair interactions/s
 (half-list pairs inside the cutoff per second), neighbours per particle,
-memory per particle, and the cost ratio rsph/taitwater per pair interaction
+memory per particle (LAMMPS's count, which includes pair rsph's own arrays), and the cost ratio rsph/taitwater per pair interaction
 (per force evaluation: the default RK2 step makes 2 of them, RK4 4) and per time step.
 
     python bench.py [--np 1] [--steps2d 200] [--steps3d 60] [--out out/bench.json]
@@ -150,8 +150,8 @@ def main(argv=None):
                   f"{q['pair_interactions_per_s']:.3g} | {q['bytes_per_particle']:.0f} | {100*q['pair_fraction']:.0f}% |")
     for d in ("2d", "3d"):
         print(f"{d}: cost ratio rsph/taitwater per pair interaction (per force evaluation) = "
-              f"{res[d]['ratio_per_pair_interaction']:.2f}  (target <= 2.5); per time step = "
-              f"{res[d]['ratio_per_step']:.2f}")
+              f"{res[d]['ratio_per_pair_interaction']:.2f}  (issue 32: <= 1.5); per time step = "
+              f"{res[d]['ratio_per_step']:.2f}  (<= 2.5)")
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(res, indent=1))
     print(f"written {a.out}")

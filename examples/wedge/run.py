@@ -3,7 +3,7 @@
 along the face against Wagner theory, the force against the modified Logvinovich model (MLM,
 Korobkin 2004), the spray root's position and speed against Wagner's c(t).
 
-    python examples/wedge/run.py                       # CI size: B/dx = 100, both angles
+    python examples/wedge/run.py                       # CI size: B/dx = 50, both angles
     python examples/wedge/run.py --bdx 50 100 200      # the convergence study of the README
 
 The half-width is compared at the time since the contact that the force shows (see analyse).
@@ -75,11 +75,13 @@ def analyse(sc, out):
                 cp_max_x_over_c=float(np.mean(x_root[w] / theory.wagner_half_width(sc.V, tp[w] - t0, sc.beta))))
 
 
-def run_case(beta, bdx, out, reuse=False, nprocs=1):
-    sc = WedgeScene(beta=beta, V=V, half_breadth=B, dx=B / bdx, out=str(out))
+def run_case(beta, bdx, out, reuse=False, mach=0.0):
+    c0 = mach * theory.wagner_gamma(beta) * V     # 0: the scene's default
+    sc = WedgeScene(beta=beta, V=V, half_breadth=B, dx=B / bdx, c0=c0, out=str(out))
     done = out / "result.json"
     if reuse and done.is_file():
         res = json.loads(done.read_text())
+        res.setdefault("particle_steps_per_s", res["natoms"] * res["steps"] / res["wall"])
     else:
         t = time.time()
         res = sc.run()
@@ -134,7 +136,9 @@ def plot(cases, path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--beta", type=float, nargs="+", default=[10.0, 20.0])
-    ap.add_argument("--bdx", type=int, nargs="+", default=[100], help="half-breadth over spacing")
+    ap.add_argument("--bdx", type=int, nargs="+", default=[50], help="half-breadth over spacing")
+    ap.add_argument("--mach", type=float, nargs="+", default=[0.0],
+                    help="c0 over Wagner's wetting speed c' (0: the scene's default, 12)")
     ap.add_argument("--out", default=str(ROOT / "out" / "wedge"))
     ap.add_argument("--reuse", action="store_true", help="take finished runs found in --out")
     ap.add_argument("--report", default=str(ROOT / "out" / "examples.json"))
@@ -143,24 +147,27 @@ def main(argv=None):
     cases = []
     for beta in a.beta:
         for bdx in a.bdx:
-            cases.append(run_case(beta, bdx, out / f"beta{beta:g}_bdx{bdx}", reuse=a.reuse))
-    print(f"{'beta':>5} {'B/dx':>5} {'dF/dt:MLM':>9} {'dF/dt:W':>7} {'c:c_W':>6} {'c:c_W geo':>9} {'lead/dx':>7} "
+            for m in a.mach:
+                tag = f"_mach{m:g}" if m else ""
+                cases.append(run_case(beta, bdx, out / f"beta{beta:g}_bdx{bdx}{tag}", reuse=a.reuse, mach=m))
+    print(f"{'beta':>5} {'B/dx':>5} {'c0/c_':>5} {'dF/dt:MLM':>9} {'dF/dt:W':>7} {'c:c_W':>6} {'c:c_W geo':>9} {'lead/dx':>7} "
           f"{'Cp_max':>6} {'body':>6} {'Wagner':>6} {'∫p/F':>5} {'∫pb/F':>5} {'inside':>6} {'run s':>6} {'p-steps/s':>9}")
     rows, checks = [], []
     for sc, r in cases:
-        row = {k: r[k] for k in ("beta", "bdx", "half", "force_slope_ratio", "force_slope_wagner_ratio",
+        row = {k: r[k] for k in ("beta", "bdx", "c0", "half", "force_slope_ratio", "force_slope_wagner_ratio",
                                  "half_width_ratio", "half_width_ratio_geom", "contact_lead_dx", "root_speed_ratio",
                                  "cp_max", "cp_max_wagner", "cp_max_x_over_c", "inside", "wall", "probe_force_ratio",
                                  "particle_steps_per_s", "natoms", "steps")}
         row.update({k: r.get(k, float("nan")) for k in ("cp_max_body", "pbody_force_ratio")})
+        row["mach"] = r["c0"] / (theory.wagner_gamma(r["beta"]) * V)
         rows.append(row)
-        print(f"{row['beta']:5g} {row['bdx']:5d} {row['force_slope_ratio']:9.3f} {row['force_slope_wagner_ratio']:7.3f} "
+        print(f"{row['beta']:5g} {row['bdx']:5d} {row['mach']:5.0f} {row['force_slope_ratio']:9.3f} {row['force_slope_wagner_ratio']:7.3f} "
               f"{row['half_width_ratio']:6.3f} {row['half_width_ratio_geom']:9.3f} {row['contact_lead_dx']:7.2f} "
               f"{row['cp_max']:6.1f} {row['cp_max_body']:6.1f} {row['cp_max_wagner']:6.1f} {row['probe_force_ratio']:5.2f} "
               f"{row['pbody_force_ratio']:5.2f} {row['inside']:6d} "
               f"{row['wall']:6.0f} {row['particle_steps_per_s']:9.3g}")
         common = dict(wall_s=r["wall"], particles=r["natoms"], steps=r["steps"])
-        name = f"{r['beta']:g}deg B/dx={r['bdx']}"
+        name = f"{r['beta']:g}deg B/dx={r['bdx']}" + (f" c0={row['mach']:.0f}c'" if len(a.mach) > 1 else "")
         checks += [Check("wedge", f"force rate / MLM {name}", row["force_slope_ratio"], 1.0, 0.10, "rel", **common),
                    Check("wedge", f"half-width / Wagner {name}", row["half_width_ratio"], 1.0, 0.05, "rel", **common,
                          note=f"at t - t0 = {r['half_width_time']:.4g} s"),

@@ -18,6 +18,7 @@
 #include "pair.h"
 #include "pair_rsph.h"
 #include "rsph_scheme.h"
+#include "timer.h"
 #include "update.h"
 #include "write_restart.h"
 
@@ -583,15 +584,23 @@ void FixRsphIntegrate::update_primitives(int i)
   atom->rho[i] = atom->rmass[i] / atom->vfrac[i];
 }
 
+// the later stages' force evaluations are booked to LAMMPS's Pair and Comm timers, as the
+// first one is by the integrator, not to Modify (where the fix that makes them runs)
 void FixRsphIntegrate::stage_force()
 {
+  timer->stamp(Timer::MODIFY);
   comm->forward_comm();    // ghosts: x, v, rho, V, v0
+  timer->stamp(Timer::COMM);
   const int nall = force->newton ? atom->nlocal + atom->nghost : atom->nlocal;
   memset(&atom->f[0][0], 0, sizeof(double) * 3 * nall);
   memset(atom->drho, 0, sizeof(double) * nall);
   memset(atom->desph, 0, sizeof(double) * nall);
   force->pair->compute(0, 0);
-  if (force->newton) comm->reverse_comm();
+  timer->stamp(Timer::PAIR);
+  if (force->newton) {
+    comm->reverse_comm();
+    timer->stamp(Timer::COMM);
+  }
 }
 
 void FixRsphIntegrate::final_integrate()

@@ -32,7 +32,7 @@ using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
 namespace {
-enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_FACE, COMM_WALLN, COMM_WFACES, COMM_WALLP };
+enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_FACE, COMM_WALLN, COMM_WFACES, COMM_WALLP, COMM_SEEN };
 constexpr int WN = 3 * MAX_FACES;    // face directions per wall particle (rsph_wall_normal.h)
 constexpr int FACESET = sizeof(FaceSet) / sizeof(double);    // a fluid particle's faces, packed
 static_assert(sizeof(FaceSet) == FACESET * sizeof(double), "FaceSet packs into doubles");
@@ -48,6 +48,14 @@ template <int DIM> constexpr int sym(int a, int b)
   if (a > b) { int t = a; a = b; b = t; }
   return DIM == 2 ? a + b : (a == 0 ? b : a + b + 1);
 }
+// what the pair loops read of an atom, packed into one record (pass 1 reads the first cache
+// line; the rest is written after pass 1): x, v, rho, V, type (exact in a double), c, p, then
+// the transport velocity v0 and the forwarded gradients (grad rho, S)
+template <int DIM> struct Rec {
+  enum { X = 0, V = DIM, RHO = 2 * DIM, VOL = RHO + 1, TYPE = RHO + 2, C = RHO + 3, P = RHO + 4,
+         V0 = RHO + 5, G = V0 + DIM, N = DIM == 2 ? 16 : 24 };
+  static_assert(G + DIM + Sym<DIM>::N <= N, "record too short");
+};
 }    // namespace
 
 PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
@@ -65,10 +73,12 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   walldiv_mirror = 1;
   diss_limited = 0;
   pres = csnd = icsq = lambda = nullptr;
+  packed = nullptr;
   kinvR = kcoef = knorm = nullptr;
   acc = grad = gradc = normal = nullptr;
   nearpassive = nullptr;
   wn_built = -1;
+  seen_built = -1;
   any_wall = 0;
   want_wallp = wallp_on = 0;
   wallp_step = -1;
@@ -111,6 +121,7 @@ void PairRsph::free_peratom()
   memory->destroy(gradc);
   memory->destroy(normal);
   memory->destroy(nearpassive);
+  memory->destroy(packed);
 }
 
 void PairRsph::allocate()
@@ -289,6 +300,7 @@ void PairRsph::grow()
   nmax = atom->nmax;
   free_peratom();
   memory->create(icsq, nmax, "pair:icsq");
+  memory->create(packed, (bigint) nmax * (domain->dimension == 2 ? (int) Rec<2>::N : (int) Rec<3>::N), "pair:packed");
   memory->create(pres, nmax, "pair:pres");
   memory->create(csnd, nmax, "pair:csnd");
   memory->create(lambda, nmax, "pair:lambda");
@@ -325,6 +337,10 @@ template <int DIM> void PairRsph::dispatch()
     wn_built = neighbor->ncalls;
     wall_normals<DIM>();
   }
+  if (pflag && seen_built != neighbor->ncalls) {
+    seen_built = neighbor->ncalls;
+    mark_seen();
+  }
 
   // EOS once per atom (owned and ghost), so that the pair loop has no pow()
   for (int i = 0; i < nall; i++) {
@@ -338,6 +354,7 @@ template <int DIM> void PairRsph::dispatch()
     csnd[i] = e.sound_speed(rho[i]);
     icsq[i] = 1.0 / (csnd[i] * csnd[i]);
   }
+  pack_state<DIM>();
 
   const int nn = force->newton_pair ? nall : atom->nlocal;
   memset(&acc[0][0], 0, sizeof(double) * nn * nacc);
@@ -360,6 +377,7 @@ template <int DIM> void PairRsph::dispatch()
   commstage = COMM_GRAD;
   comm->forward_comm(this);
   commstage = COMM_NONE;
+  pack_gradients<DIM>();
 
   // p*_w only where asked for, and only in LAMMPS's own evaluation of the step (setup, or the
   // first of the step), not in the later stages of fix rsph/integrate's scheme
@@ -392,6 +410,80 @@ template <int DIM> void PairRsph::dispatch()
   }
 }
 
+/* refinement: seen[i] = 1 for the active fluid particles and for the passive ones that an
+   active particle of their level has in its neighbour list (within the cutoff plus the
+   skin), 0 for the rest (walls, passive particles deep in a finer box or in a buffer). The
+   passive flags change only on reneighbouring steps (fix rsph/apr) and no particle moves
+   half a skin between two builds, so a passive particle unseen at a build enters no active
+   kernel before the next: pass 1 skips its pairs with other unseen ones, whose sums only
+   it would read. Made afresh with each neighbour list, owned and ghost. */
+void PairRsph::mark_seen()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
+  if ((int) seen.size() < nall) seen.resize(atom->nmax);
+  for (int i = 0; i < nall; i++) seen[i] = 0;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii], ti = type[i];
+    if (wall[ti]) continue;
+    const int pi = pflag[i] & 1;
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK, tj = type[j];
+      if (wall[tj] || lvl[ti] != lvl[tj] || pi == (pflag[j] & 1)) continue;
+      seen[pi ? i : j] = 1;
+    }
+  }
+  if (force->newton_pair) {
+    commstage = COMM_SEEN;
+    comm->reverse_comm(this);
+  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!wall[type[i]] && !(pflag[i] & 1)) seen[i] = 1;
+  commstage = COMM_SEEN;
+  comm->forward_comm(this);
+  commstage = COMM_NONE;
+}
+
+// the records of every atom (owned and ghost): the state before pass 1, then v0 and the
+// forwarded gradients after it
+template <int DIM> void PairRsph::pack_state()
+{
+  using R = Rec<DIM>;
+  const double *const *x = atom->x, *const *v = atom->v;
+  const double *rho = atom->rho, *vol = atom->vfrac;
+  const int *type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int j = 0; j < nall; j++) {
+    double *q = packed + (bigint) R::N * j;
+    for (int a = 0; a < DIM; a++) {
+      q[R::X + a] = x[j][a];
+      q[R::V + a] = v[j][a];
+    }
+    q[R::RHO] = rho[j];
+    q[R::VOL] = vol[j];
+    q[R::TYPE] = type[j];
+    q[R::C] = csnd[j];
+    q[R::P] = pres[j];
+  }
+}
+
+template <int DIM> void PairRsph::pack_gradients()
+{
+  using R = Rec<DIM>;
+  constexpr int NG = DIM + Sym<DIM>::N;
+  const double *const *v0 = atom->vest;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int j = 0; j < nall; j++) {
+    double *q = packed + (bigint) R::N * j;
+    for (int a = 0; a < DIM; a++) q[R::V0 + a] = v0[j][a];
+    for (int k = 0; k < NG; k++) q[R::G + k] = grad[j][k];
+  }
+}
+
 /* pass 1: B_i = sum (x_j - x_i) (x) g V_j, g = grad_i W_ij = |F| (x_j - x_i);
    grad C_i = sum g V_j; sum (rho_j - rho_i) g V_j; sum (v_j - v_i) (x) g V_j.
    Walls complete B and grad C (the kernel support); in the gradients they
@@ -402,6 +494,7 @@ template <int DIM, int NEWTON, int APR> void PairRsph::pass1()
 {
   constexpr int NS = Sym<DIM>::N, OC = NS, OR = NS + DIM, OV = NS + 2 * DIM,
                 OW = NS + 2 * DIM + DIM * DIM, OP = OW + DIM, NA = OP + APR;
+  using R = Rec<DIM>;
   const double *const *x = atom->x;
   const double *const *v = atom->v;
   const double *rho = atom->rho, *vol = atom->vfrac;
@@ -435,10 +528,13 @@ template <int DIM, int NEWTON, int APR> void PairRsph::pass1()
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
+      // passive particles that no active one of their level sees: nothing of theirs is used
+      if (APR && !(seen[i] | seen[j])) continue;
+      const double *q = packed + R::N * j;    // j's record (Rec)
+      const int jtype = static_cast<int>(q[R::TYPE]);
       const int wj = wall[jtype];
       double d[3];
-      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - xi[a];
+      for (int a = 0; a < DIM; a++) d[a] = q[R::X + a] - xi[a];
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
       if (rsq >= cutsqi[jtype] || (wi && wj)) continue;
@@ -454,7 +550,7 @@ template <int DIM, int NEWTON, int APR> void PairRsph::pass1()
         cj[nc++] = j;
       const double s1 = 1.0 - sqrt(rsq) * kinvRi[jtype];
       const double Fm = kcoefi[jtype] * s1 * s1 * s1;    // |W'(r)/r| > 0
-      const double Vj = vol[j];
+      const double Vj = q[R::VOL];
       const bool doj = !wj && (NEWTON || j < nlocal);
       // g = Fm d; every i-sum is (Fm Vj) P and every j-sum (Fm Vi) P with the
       // same pair product P, computed once
@@ -482,14 +578,14 @@ template <int DIM, int NEWTON, int APR> void PairRsph::pass1()
         for (int a = 0; a < DIM; a++) hyd += (grav[a] - aw[a]) * sg * d[a];
         drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
       } else {
-        drho = rho[j] - rhoi;
+        drho = q[R::RHO] - rhoi;
       }
       double dd[6];
       for (int a = 0; a < DIM; a++)
         for (int b = a; b < DIM; b++) dd[sym<DIM>(a, b)] = d[a] * d[b];
       double dv[3] = {0.0, 0.0, 0.0};
       if (!(wi || wj))
-        for (int a = 0; a < DIM; a++) dv[a] = v[j][a] - vi[a];
+        for (int a = 0; a < DIM; a++) dv[a] = q[R::V + a] - vi[a];
       if (!wi) {
         for (int k = 0; k < NS; k++) ai[k] += wgi * dd[k];
         for (int a = 0; a < DIM; a++) {
@@ -544,7 +640,7 @@ template <int DIM> void PairRsph::finish_pass1()
     gradc[i][0] = gradc[i][1] = gradc[i][2] = 0.0;
     normal[i][0] = normal[i][1] = normal[i][2] = 0.0;
     for (int a = 0; a < 3; a++) vest[i][a] = v[i][a];
-    if (wall[type[i]]) {
+    if (wall[type[i]] || (pflag && !seen[i])) {    // (pass 1 skipped an unseen passive one)
       lambda[i] = 1.0;
       nearpassive[i] = 0;
       continue;
@@ -604,7 +700,11 @@ template <int DIM> void PairRsph::finish_pass1()
   }
 }
 
-/* pass 2: fluxes of seed eq. (2) with one Riemann solution per pair */
+/* pass 2: fluxes of seed eq. (2) with one Riemann solution per pair.
+   The pairs of i are taken in chunks: their j data are gathered into short arrays, the
+   fluid-fluid fluxes of the whole chunk computed in one loop without branches (SIMD
+   lanes), then the results summed into i and scattered to j in list order, the wall pairs
+   computed there as they come. The order of every sum is that of the list. */
 template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
 {
   const double *const *x = atom->x;
@@ -616,13 +716,19 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const int *ilist = list->ilist;
   const double *grav = fluid->gravity;
   const bool wp = wallp_on;
-  const Limiter lim = static_cast<Limiter>(LIM & 15);
+  constexpr Limiter lim = static_cast<Limiter>(LIM & 15);
   constexpr bool DLIM = (LIM >> 4) & 1;    // pair_style rsph dissipation limited
-  constexpr int NS = Sym<DIM>::N, GW = DIM + NS;
+  constexpr int NS = Sym<DIM>::N, GW = DIM + NS, NG = DIM + NS;
+  using R = Rec<DIM>;
+  const int PK = Rec<DIM>::N;
+  const double *pk = packed;
+  constexpr int CH = 64;    // pairs per chunk
+  alignas(64) double Ld[DIM][CH], Lv[DIM][CH], Lv0[DIM][CH], Lg[NG][CH];
+  alignas(64) double Lrho[CH], Lp[CH], Lc[CH], Lvol[CH], Lkinv[CH], Lkcoef[CH];
+  alignas(64) double Of[DIM][CH], Om[CH], Odv[CH];
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -631,157 +737,208 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
     const double xi[3] = {x[i][0], x[i][1], x[i][2]};
     const double vi[3] = {v[i][0], v[i][1], v[i][2]};
     const double v0i[3] = {v0[i][0], v0[i][1], v0[i][2]};
-    const double rhoi = rho[i], Vi = vol[i], pi = pres[i], ci = csnd[i];
+    const double rhoi = rho[i], Vi = vol[i], pi = pres[i], ci = csnd[i], icsqi = icsq[i];
     const double *gi = grad[i];
-    const double *cutsqi = cutsq[itype], *kinvRi = kinvR[itype], *kcoefi = kcoef[itype];
+    const double *kinvRi = kinvR[itype], *kcoefi = kcoef[itype];
     double fi[3] = {0.0, 0.0, 0.0}, dmi = 0.0, dvi = 0.0;
-    for (int jj = cjstart[ii]; jj < cjstart[ii + 1]; jj++) {
-      const int j = cjlist[jj];    // inside the cutoff, not wall-wall (pass 1)
-      const int jtype = type[j];
-      const int wj = wall[jtype];
-      double d[3];
-      for (int a = 0; a < DIM; a++) d[a] = x[j][a] - xi[a];
-      double rsq = 0.0;
-      for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
-      const double r = sqrt(rsq);
-      const double s1 = 1.0 - r * kinvRi[jtype];
-      const double Fm = kcoefi[jtype] * s1 * s1 * s1;
-      double g[3];
-      for (int a = 0; a < DIM; a++) g[a] = Fm * d[a];    // grad_i W_ij
-      const double ViVj = Vi * vol[j];
-      const bool doj = NEWTON || j < nlocal;
-
-      if (wi || wj) {
-        // fluid particle k against wall particle w: mirror Riemann problem
-        // along the wall normal n_k seen by k (so tangential motion is free),
-        // interface moving with the wall: no mass and no convective flux.
-        const int k = wi ? j : i, w = wi ? i : j;
-        if (pflag && (pflag[k] & 1)) continue;    // passive fluid does not touch the body
-        const double sgn = wi ? -1.0 : 1.0;    // d and g as seen from k
-        // the normal of the face of w that faces k, into the wall; the fluid's own wall
-        // normal where w has no face (deep inside a thick wall)
-        double nkw[3] = {0.0, 0.0, 0.0}, r[3] = {0.0, 0.0, 0.0};
-        for (int a = 0; a < DIM; a++) r[a] = -sgn * d[a];    // x_k - x_w
-        const double *nk = face_towards((const double(*)[3]) & wnorm[WN * w], r, nkw) ? nkw : grad[k] + GW;
-        const double *aw = &wall_accel[3 * type[w]];
-        double uk = 0.0, uw = 0.0, hyd = 0.0, uk0 = 0.0, uw0 = 0.0, ng = 0.0, div = 0.0;
-        for (int a = 0; a < DIM; a++) {
-          uk += v[k][a] * nk[a];
-          uw += v[w][a] * nk[a];
-          hyd += (grav[a] - aw[a]) * sgn * d[a];       // (g - a_w) . (x_w - x_k)
-          uk0 += v0[k][a] * nk[a];
-          uw0 += v0[w][a] * nk[a];
-          ng += nk[a] * sgn * g[a];                    // n_k . grad_k W
-          div += (v0[w][a] - v0[k][a]) * sgn * g[a];   // (v0_w - v0_k) . grad_k W
-        }
-        // the wall's part of div v0_k: as the mirror image of k (the same mirror as the
-        // Riemann problem), v0_ghost - v0_k = 2 (u0_w - u0_k) n_k; walldiv body keeps the
-        // wall particle's own velocity, which compresses k at half that rate
-        if (walldiv_mirror) div = 2.0 * (uw0 - uk0) * ng;
-        if (wall_muscl) {
-          // k's normal velocity at the midpoint of k and w (half their distance along n_k),
-          // limited against the wall's as a fluid pair is against its neighbour's: the
-          // mirror problem then sees the approach at the interface, not at k
-          const double *Sk = grad[k] + DIM;
-          double dn = 0.0, nSn = 0.0;
-          for (int a = 0; a < DIM; a++) dn += nk[a] * sgn * d[a];
-          for (int a = 0; a < DIM; a++)
-            for (int b = a; b < DIM; b++)
-              nSn += (a == b ? 1.0 : 2.0) * nk[a] * nk[b] * Sk[sym<DIM>(a, b)];
-          uk += limit(lim, 0.5 * dn * nSn, uw - uk);
-        }
-        const double rk = rho[k], ck = csnd[k];
-        // hydrostatic continuation of the pressure into the wall
-        const double pR = pres[k] + rk * hyd;
-        const double rR = rk + rk * hyd / (ck * ck);
-        const double uR = 2.0 * uw - uk;
-        const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
-        if (wp && (wi || doj)) {    // p*_w: W_wk V_k-weighted, a separated pair holds 0
-          const double wk = knorm[itype][jtype] * s1 * s1 * s1 * s1 * (5.0 - 4.0 * s1) * vol[k];
-          wallp[2 * w] += (st.p < -wall_tension ? 0.0 : st.p) * wk;
-          wallp[2 * w + 1] += wk;
-        }
-        // separation: a wall pushes but holds at most wall_tension; below it the
-        // pair is a free surface (no force, no volume flux), as a cavity opening
-        if (st.p < -wall_tension) continue;
-        // d(mv)_k/dt = -2 V_k V_w p* grad_k W; the wall takes the reaction
-        const double fp = 2.0 * ViVj * st.p * sgn;
-        if (wi) {    // i is the wall, j = k the fluid
-          for (int a = 0; a < DIM; a++) fi[a] += fp * g[a];
-          if (doj) {
-            for (int a = 0; a < DIM; a++) f[j][a] -= fp * g[a];
-            dvol[j] += ViVj * div;
+    for (int c0 = cjstart[ii]; c0 < cjstart[ii + 1]; c0 += CH) {
+      const int nc = MIN(CH, cjstart[ii + 1] - c0);
+      const int *js = &cjlist[c0];    // inside the cutoff, not wall-wall (pass 1)
+      if (!wi) {
+        for (int l = 0; l < nc; l++) {
+          const int j = js[l];
+          const double *q = pk + PK * j;    // j's record (Rec)
+          for (int a = 0; a < DIM; a++) {
+            Ld[a][l] = q[R::X + a] - xi[a];
+            Lv[a][l] = q[R::V + a];
+            Lv0[a][l] = q[R::V0 + a];
           }
-        } else {     // i = k the fluid, j the wall
-          for (int a = 0; a < DIM; a++) fi[a] -= fp * g[a];
-          dvi += ViVj * div;
-          if (doj)
-            for (int a = 0; a < DIM; a++) f[j][a] += fp * g[a];
+          Lrho[l] = q[R::RHO];
+          Lp[l] = q[R::P];
+          Lc[l] = q[R::C];
+          const int jt = static_cast<int>(q[R::TYPE]);
+          Lvol[l] = q[R::VOL];
+          for (int k = 0; k < NG; k++) Lg[k][l] = q[R::G + k];
+          Lkinv[l] = kinvRi[jt];
+          Lkcoef[l] = kcoefi[jt];
         }
-        continue;
+        // fluid-fluid fluxes of the chunk (a wall j's lanes are computed and not used)
+#pragma omp simd
+        for (int l = 0; l < nc; l++) {
+          double d[3], g[3], e[3];
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) d[a] = Ld[a][l];
+          double rsq = 0.0;
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
+          const double r = sqrt(rsq);
+          const double s1 = 1.0 - r * Lkinv[l];
+          const double Fm = Lkcoef[l] * s1 * s1 * s1;
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) g[a] = Fm * d[a];    // grad_i W_ij
+          const double ViVj = Vi * Lvol[l];
+          const double ir = 1.0 / r;
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) e[a] = d[a] * ir;
+          // MUSCL reconstruction of rho and v to the midpoint
+          double sri = 0.0, srj = 0.0;
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) {
+            sri += gi[a] * d[a];
+            srj += Lg[a][l] * d[a];
+          }
+          const double rhoj = Lrho[l];
+          const double drho = rhoj - rhoi;
+          const double dL = 0.5 * limit(lim, sri, drho), dR = 0.5 * limit(lim, srj, drho);
+          const double rhoL = rhoi + dL, rhoR = rhoj - dR;
+          // normal velocity reconstructed with the limiter; the tangential part of
+          // v_E is the pair mean (centred, second order at the midpoint)
+          // e.(grad v d) = d.S d / r with S the symmetric part of grad v
+          double dd[6];    // (a == b ? 1 : 2) d_a d_b at sym(a, b), written out for the lanes
+          if constexpr (DIM == 2) {
+            dd[0] = d[0] * d[0], dd[1] = 2.0 * d[0] * d[1], dd[2] = d[1] * d[1];
+          } else {
+            dd[0] = d[0] * d[0], dd[1] = 2.0 * d[0] * d[1], dd[2] = 2.0 * d[0] * d[2];
+            dd[3] = d[1] * d[1], dd[4] = 2.0 * d[1] * d[2], dd[5] = d[2] * d[2];
+          }
+          double sui = 0.0, suj = 0.0, ui = 0.0, uj = 0.0;
+#pragma GCC unroll 6
+          for (int k = 0; k < NS; k++) {
+            sui += gi[DIM + k] * dd[k];
+            suj += Lg[DIM + k][l] * dd[k];
+          }
+          sui *= ir;
+          suj *= ir;
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) {
+            ui += vi[a] * e[a];
+            uj += Lv[a][l] * e[a];
+          }
+          const double duij = uj - ui;
+          const double uL = ui + 0.5 * limit(lim, sui, duij);
+          const double uR = uj - 0.5 * limit(lim, suj, duij);
+          const double cj = Lc[l];
+          // linearised EOS at the reconstructed density (no pow in the pair loop)
+          const double pL = pi + ci * ci * dL;
+          const double pR = Lp[l] - cj * cj * dR;
+          // beta = 1 (acoustic) or the dissipation limiter's share
+          const double beta = DLIM ? dissipation_beta(uL, uR, 0.5 * (ci + cj)) : 1.0;
+          const StarState st = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj, beta);
+          const double icm2 = 0.5 * (icsqi + 1.0 / (cj * cj));    // as icsq[j]
+          const double rhoE = 0.5 * (rhoL + rhoR) + (st.p - 0.5 * (pL + pR)) * icm2;
+          // v_E: mean tangential velocity, Riemann normal velocity
+          double vE[3], flux = 0.0, div = 0.0;
+          const double du = st.u - 0.5 * (ui + uj);
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) {
+            vE[a] = 0.5 * (vi[a] + Lv[a][l]) + du * e[a];
+            const double w0 = 0.5 * (v0i[a] + Lv0[a][l]);
+            flux += (vE[a] - w0) * g[a];
+            div += (Lv0[a][l] - v0i[a]) * g[a];
+          }
+          const double mflux = 2.0 * ViVj * rhoE * flux;    // mass leaving i through the interface
+          const double fp = 2.0 * ViVj * st.p;
+          Om[l] = mflux;
+          Odv[l] = ViVj * div;
+#pragma GCC unroll 6
+          for (int a = 0; a < DIM; a++) Of[a][l] = mflux * vE[a] + fp * g[a];
+        }
       }
-
-      const double ir = 1.0 / r;
-      double e[3];
-      for (int a = 0; a < DIM; a++) e[a] = d[a] * ir;
-      // MUSCL reconstruction of rho and v to the midpoint
-      const double *gj = grad[j];
-      double sri = 0.0, srj = 0.0;
-      for (int a = 0; a < DIM; a++) {
-        sri += gi[a] * d[a];
-        srj += gj[a] * d[a];
-      }
-      const double rhoj = rho[j];
-      const double drho = rhoj - rhoi;
-      const double dL = 0.5 * limit(lim, sri, drho), dR = 0.5 * limit(lim, srj, drho);
-      const double rhoL = rhoi + dL, rhoR = rhoj - dR;
-      // normal velocity reconstructed with the limiter; the tangential part of
-      // v_E is the pair mean (centred, second order at the midpoint)
-      // e.(grad v d) = d.S d / r with S the symmetric part of grad v
-      double dd[6];
-      for (int a = 0; a < DIM; a++)
-        for (int b = a; b < DIM; b++) dd[sym<DIM>(a, b)] = (a == b ? 1.0 : 2.0) * d[a] * d[b];
-      double sui = 0.0, suj = 0.0, ui = 0.0, uj = 0.0;
-      for (int k = 0; k < NS; k++) {
-        sui += gi[DIM + k] * dd[k];
-        suj += gj[DIM + k] * dd[k];
-      }
-      sui *= ir;
-      suj *= ir;
-      for (int a = 0; a < DIM; a++) {
-        ui += vi[a] * e[a];
-        uj += v[j][a] * e[a];
-      }
-      const double duij = uj - ui;
-      const double uL = ui + 0.5 * limit(lim, sui, duij);
-      const double uR = uj - 0.5 * limit(lim, suj, duij);
-      const double cj = csnd[j];
-      // linearised EOS at the reconstructed density (no pow in the pair loop)
-      const double pL = pi + ci * ci * dL;
-      const double pR = pres[j] - cj * cj * dR;
-      // beta = 1 (acoustic) or the dissipation limiter's share
-      const double beta = DLIM ? dissipation_beta(uL, uR, 0.5 * (ci + cj)) : 1.0;
-      const StarState st = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj, beta);
-      const double icm2 = 0.5 * (icsq[i] + icsq[j]);
-      const double rhoE = 0.5 * (rhoL + rhoR) + (st.p - 0.5 * (pL + pR)) * icm2;
-      // v_E: mean tangential velocity, Riemann normal velocity
-      double vE[3], flux = 0.0, div = 0.0;
-      const double du = st.u - 0.5 * (ui + uj);
-      for (int a = 0; a < DIM; a++) {
-        vE[a] = 0.5 * (vi[a] + v[j][a]) + du * e[a];
-        const double w0 = 0.5 * (v0i[a] + v0[j][a]);
-        flux += (vE[a] - w0) * g[a];
-        div += (v0[j][a] - v0i[a]) * g[a];
-      }
-      const double mflux = 2.0 * ViVj * rhoE * flux;    // mass leaving i through the interface
-      const double fp = 2.0 * ViVj * st.p;
-      dmi -= mflux;
-      dvi += ViVj * div;
-      for (int a = 0; a < DIM; a++) fi[a] -= mflux * vE[a] + fp * g[a];
-      if (doj) {
-        dm[j] += mflux;
-        dvol[j] += ViVj * div;
-        for (int a = 0; a < DIM; a++) f[j][a] += mflux * vE[a] + fp * g[a];
+      for (int l = 0; l < nc; l++) {
+        const int j = js[l];
+        const int jtype = type[j];
+        const int wj = wall[jtype];
+        const bool doj = NEWTON || j < nlocal;
+        if (!(wi || wj)) {
+          dmi -= Om[l];
+          dvi += Odv[l];
+          for (int a = 0; a < DIM; a++) fi[a] -= Of[a][l];
+          if (doj) {
+            dm[j] += Om[l];
+            dvol[j] += Odv[l];
+            for (int a = 0; a < DIM; a++) f[j][a] += Of[a][l];
+          }
+          continue;
+        }
+        double d[3];
+        for (int a = 0; a < DIM; a++) d[a] = x[j][a] - xi[a];
+        double rsq = 0.0;
+        for (int a = 0; a < DIM; a++) rsq += d[a] * d[a];
+        const double r = sqrt(rsq);
+        const double s1 = 1.0 - r * kinvRi[jtype];
+        const double Fm = kcoefi[jtype] * s1 * s1 * s1;
+        double g[3];
+        for (int a = 0; a < DIM; a++) g[a] = Fm * d[a];    // grad_i W_ij
+        const double ViVj = Vi * vol[j];
+        if (wi || wj) {
+          // fluid particle k against wall particle w: mirror Riemann problem
+          // along the wall normal n_k seen by k (so tangential motion is free),
+          // interface moving with the wall: no mass and no convective flux.
+          const int k = wi ? j : i, w = wi ? i : j;
+          if (pflag && (pflag[k] & 1)) continue;    // passive fluid does not touch the body
+          const double sgn = wi ? -1.0 : 1.0;    // d and g as seen from k
+          // the normal of the face of w that faces k, into the wall; the fluid's own wall
+          // normal where w has no face (deep inside a thick wall)
+          double nkw[3] = {0.0, 0.0, 0.0}, r[3] = {0.0, 0.0, 0.0};
+          for (int a = 0; a < DIM; a++) r[a] = -sgn * d[a];    // x_k - x_w
+          const double *nk = face_towards((const double(*)[3]) & wnorm[WN * w], r, nkw) ? nkw : grad[k] + GW;
+          const double *aw = &wall_accel[3 * type[w]];
+          double uk = 0.0, uw = 0.0, hyd = 0.0, uk0 = 0.0, uw0 = 0.0, ng = 0.0, div = 0.0;
+          for (int a = 0; a < DIM; a++) {
+            uk += v[k][a] * nk[a];
+            uw += v[w][a] * nk[a];
+            hyd += (grav[a] - aw[a]) * sgn * d[a];       // (g - a_w) . (x_w - x_k)
+            uk0 += v0[k][a] * nk[a];
+            uw0 += v0[w][a] * nk[a];
+            ng += nk[a] * sgn * g[a];                    // n_k . grad_k W
+            div += (v0[w][a] - v0[k][a]) * sgn * g[a];   // (v0_w - v0_k) . grad_k W
+          }
+          // the wall's part of div v0_k: as the mirror image of k (the same mirror as the
+          // Riemann problem), v0_ghost - v0_k = 2 (u0_w - u0_k) n_k; walldiv body keeps the
+          // wall particle's own velocity, which compresses k at half that rate
+          if (walldiv_mirror) div = 2.0 * (uw0 - uk0) * ng;
+          if (wall_muscl) {
+            // k's normal velocity at the midpoint of k and w (half their distance along n_k),
+            // limited against the wall's as a fluid pair is against its neighbour's: the
+            // mirror problem then sees the approach at the interface, not at k
+            const double *Sk = grad[k] + DIM;
+            double dn = 0.0, nSn = 0.0;
+            for (int a = 0; a < DIM; a++) dn += nk[a] * sgn * d[a];
+            for (int a = 0; a < DIM; a++)
+              for (int b = a; b < DIM; b++)
+                nSn += (a == b ? 1.0 : 2.0) * nk[a] * nk[b] * Sk[sym<DIM>(a, b)];
+            uk += limit(lim, 0.5 * dn * nSn, uw - uk);
+          }
+          const double rk = rho[k], ck = csnd[k];
+          // hydrostatic continuation of the pressure into the wall
+          const double pR = pres[k] + rk * hyd;
+          const double rR = rk + rk * hyd / (ck * ck);
+          const double uR = 2.0 * uw - uk;
+          const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
+          if (wp && (wi || doj)) {    // p*_w: W_wk V_k-weighted, a separated pair holds 0
+            const double wk = knorm[itype][jtype] * s1 * s1 * s1 * s1 * (5.0 - 4.0 * s1) * vol[k];
+            wallp[2 * w] += (st.p < -wall_tension ? 0.0 : st.p) * wk;
+            wallp[2 * w + 1] += wk;
+          }
+          // separation: a wall pushes but holds at most wall_tension; below it the
+          // pair is a free surface (no force, no volume flux), as a cavity opening
+          if (st.p < -wall_tension) continue;
+          // d(mv)_k/dt = -2 V_k V_w p* grad_k W; the wall takes the reaction
+          const double fp = 2.0 * ViVj * st.p * sgn;
+          if (wi) {    // i is the wall, j = k the fluid
+            for (int a = 0; a < DIM; a++) fi[a] += fp * g[a];
+            if (doj) {
+              for (int a = 0; a < DIM; a++) f[j][a] -= fp * g[a];
+              dvol[j] += ViVj * div;
+            }
+          } else {     // i = k the fluid, j the wall
+            for (int a = 0; a < DIM; a++) fi[a] -= fp * g[a];
+            dvi += ViVj * div;
+            if (doj)
+              for (int a = 0; a < DIM; a++) f[j][a] += fp * g[a];
+          }
+          continue;
+        }
       }
     }
     for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
@@ -797,6 +954,10 @@ int PairRsph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
   if (commstage == COMM_WALLN) {
     for (int k = 0; k < n; k++)
       for (int a = 0; a < WN; a++) buf[m++] = wnorm[WN * list[k] + a];
+    return m;
+  }
+  if (commstage == COMM_SEEN) {
+    for (int k = 0; k < n; k++) buf[m++] = seen[list[k]];
     return m;
   }
   for (int k = 0; k < n; k++) {
@@ -816,6 +977,10 @@ void PairRsph::unpack_forward_comm(int n, int first, double *buf)
   if (commstage == COMM_WALLN) {
     for (int i = first; i < first + n; i++)
       for (int a = 0; a < WN; a++) wnorm[WN * i + a] = buf[m++];
+    return;
+  }
+  if (commstage == COMM_SEEN) {
+    for (int i = first; i < first + n; i++) seen[i] = static_cast<int>(buf[m++]);
     return;
   }
   for (int i = first; i < first + n; i++) {
@@ -839,6 +1004,10 @@ int PairRsph::pack_reverse_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; i++) buf[m++] = wallp[2 * i], buf[m++] = wallp[2 * i + 1];
     return m;
   }
+  if (commstage == COMM_SEEN) {
+    for (int i = first; i < first + n; i++) buf[m++] = seen[i];
+    return m;
+  }
   if (commstage == COMM_WFACES) {
     for (int i = first; i < first + n; i++) {
       memcpy(&buf[m], &wfaces[i], sizeof(FaceSet));
@@ -857,6 +1026,10 @@ void PairRsph::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   if (commstage == COMM_WALLP) {
     for (int k = 0; k < n; k++) wallp[2 * list[k]] += buf[m++], wallp[2 * list[k] + 1] += buf[m++];
+    return;
+  }
+  if (commstage == COMM_SEEN) {
+    for (int k = 0; k < n; k++) seen[list[k]] |= static_cast<int>(buf[m++]);
     return;
   }
   if (commstage == COMM_WFACES) {
@@ -1106,7 +1279,10 @@ void PairRsph::read_restart_settings(FILE *fp)
 
 double PairRsph::memory_usage()
 {
-  return (double) nmax * (5 + nacc + ngrad + 6) * sizeof(double) + wallp.size() * sizeof(double);
+  const int rec = domain->dimension == 2 ? (int) Rec<2>::N : (int) Rec<3>::N;
+  return (double) nmax * (5 + nacc + ngrad + 6 + rec) * sizeof(double) +
+      (wallp.capacity() + wnorm.capacity() + facedist.capacity()) * sizeof(double) +
+      wfaces.capacity() * sizeof(FaceSet) + (cjlist.capacity() + cjstart.capacity()) * sizeof(int);
 }
 
 void *PairRsph::extract(const char *str, int &dim)

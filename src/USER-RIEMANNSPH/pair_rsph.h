@@ -97,10 +97,13 @@ class PairRsph : public Pair {
   const int *wall;
   class RsphLevels *levels;    // the refinement (fix rsph/apr), nullptr without one
   const int *pflag;               // fix rsph/apr flags (owned + ghost), nullptr without refinement
+  std::vector<int> seen;          // refinement: active, or passive and in an active kernel (mark_seen)
+  bigint seen_built;
   std::vector<int> lvl;           // refinement level of each atom type (pairs of two levels skip)
   std::vector<double> wall_accel;    // 3 per type: the mirrored pressure is continued into
                                      // the wall with g - a_w (fix rsph/body's acceleration)
   std::vector<int> cjlist, cjstart;    // pairs inside the cutoff, written by pass 1
+  double *packed;    // per atom (owned + ghost): what the pair loops read, one record (Rec)
   // face directions of each wall particle (owned + ghost, MAX_FACES x 3 per atom, out of
   // the wall; zero rows: none),
   // rsph_wall_normal.h; made afresh with the neighbour list (walls are rigid, but atoms
@@ -121,6 +124,9 @@ class PairRsph : public Pair {
   template <int DIM, int NEWTON, int APR> void pass1();
   template <int DIM, int NEWTON, int LIM> void pass2();
   template <int DIM> void dispatch();
+  void mark_seen();
+  template <int DIM> void pack_state();
+  template <int DIM> void pack_gradients();
   template <int DIM> void face_distances();
   template <int DIM> void wall_normals();
 };

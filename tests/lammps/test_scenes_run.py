@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 import conftest  # noqa: F401  (puts python/ on the path)
+from riemannsph import theory
 from riemannsph.scenes import TankScene, WedgeScene
 
 
@@ -48,7 +49,9 @@ def test_sloshing_tank_loads_its_side_walls_in_opposition(tmp_path):
 
 @pytest.mark.parametrize("half", [True, False])
 def test_wedge_entry_force_grows_and_no_fluid_enters_the_wedge(tmp_path, half):
-    sc = WedgeScene(beta=20.0, V=1.0, half_breadth=0.06, dx=0.003, half=half, out=str(tmp_path), progress=False)
+    # the scene's mechanics, not its Mach number: c0 = 6 c' (a tank and a run 8 times cheaper)
+    sc = WedgeScene(beta=20.0, V=1.0, half_breadth=0.06, dx=0.003, half=half, c0=6 * theory.wagner_gamma(20.0),
+                    out=str(tmp_path), progress=False)
     res = sc.run()
     assert res["inside"] == 0 and res["finite"]
     f = np.loadtxt(tmp_path / "force.dat", ndmin=2)

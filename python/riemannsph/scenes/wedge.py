@@ -27,7 +27,9 @@ class WedgeScene(PlateScene):
     V: float = 1.0                  # entry speed (m/s, downwards)
     half_breadth: float = 0.1       # horizontal distance keel to chine (m), each side
     half: bool = None               # model the right half against a symmetry wall (None: if symmetric)
-    c0: float = 0.0                 # sound speed (0: 6 times Wagner's wetting speed c' = V pi/(2 tan beta))
+    c0: float = 0.0                 # sound speed (0: 12 times Wagner's wetting speed c' = V pi/(2 tan beta);
+    #                                 the force falls short of the incompressible one by about 0.7 c'/c0,
+    #                                 examples/wedge/README.md)
     width: float = 0.0              # tank width (0: from the acoustic round trip)
     depth: float = 0.0              # water depth (0: from the acoustic round trip)
     chine_fraction: float = 0.9     # end the run when Wagner's c(t) reaches this part of the half-breadth
@@ -58,7 +60,7 @@ class WedgeScene(PlateScene):
         self.alpha, self.U, self.Uh, self.edge_x = self.beta, self.V, 0.0, 0.0
         self.L = self.half_breadth / math.cos(math.radians(self.beta))
         if self.c0 <= 0:
-            self.c0 = 6.0 * theory.wagner_gamma(min(self.beta, self.beta_left)) * self.V
+            self.c0 = 12.0 * theory.wagner_gamma(min(self.beta, self.beta_left)) * self.V
         if self.t_end <= 0:
             self.t_end = self.chine_fraction * theory.wedge_chine_time(self.V, self.half_breadth, self.beta)
         reach = 0.6 * self.c0 * self.t_end     # sound out and back: 1.2 t_end
