@@ -3,7 +3,8 @@
 #                   the flagship example, the 2D dam break, with its checks and plot
 #   make test       every test: C++ unit tests, LAMMPS-level pytest, serial = MPI
 #   make examples   every example at CI size, one line per check, out/examples.json
-#   make bench      rsph against LAMMPS's sph/taitwater on the same particles, out/bench.json
+#   make bench      rsph against LAMMPS's sph/taitwater on the same particles, out/bench.json;
+#                   a refined run (10 deg ditching, 5 levels) on 1 and 2 ranks, out/bench/refined
 #   make stress     stiff and extreme cases (real c0, 2-4 deg, 40 m/s, 30 m/s flat, long and random tanks)
 #   make paper      the refined paper-size runs (fix rsph/apr), 2 ranks, hours: out/paper/report.md
 # Variables: RSPH_CACHE (cache dir), LAMMPS_SOURCE_DIR / LAMMPS_BUILD_DIR (use your own LAMMPS).
@@ -63,6 +64,7 @@ bench: setup
 
 _bench: build/riemannsphplugin.so
 	$(PY) bench/bench.py
+	$(PY) bench/refined.py
 
 stress: setup
 	@$(MAKE) --no-print-directory _stress
