@@ -6,7 +6,9 @@ Reported per case: particle-steps/s per core, the share of LAMMPS's timers (Pair
 Modify) and the neighbour-list builds per step, for the scene's settings ("today") and for
 each variant given (--variant 'name: extra run.py arguments').
 
-    python bench/refined.py [--steps 300] [--np 1 2] [--variant "skin1: --skin 1.0"]
+    python bench/refined.py [--steps 300] [--np 1 2] [--repeat 2] [--variant "skin1: --skin 1.0"]
+
+Each case is the fastest of --repeat runs (the machine is shared: noise only slows a run down).
 """
 import argparse
 import json
@@ -84,6 +86,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--np", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--variant", action="append", default=[],
                     help="'name: run.py arguments' run beside the scene's own settings")
     ap.add_argument("--out", default=str(ROOT / "out" / "bench" / "refined"))
@@ -97,7 +100,8 @@ def main(argv=None):
     print("|---|---|---|---|---|---|---|---|---|")
     for name, extra in cases:
         for n in a.np:
-            r = timed(out / "start", restart, step, a.steps, n, extra)
+            r = min((timed(out / "start", restart, step, a.steps, n, extra) for _ in range(a.repeat)),
+                    key=lambda q: q["loop_s"])
             res["cases"][f"{name}/np{n}"] = dict(r, args=" ".join(extra))
             s = r["share"]
             print(f"| {name} | {n} | {r['natoms']} | {r['particle_steps_per_s_per_core']:.3g} | {100 * s['Pair']:.0f}% | "
