@@ -426,6 +426,7 @@ template <int DIM> void FixRsphApr::shepard(const RsphKernel &k)
     mixrow.clear();
     mixstart.assign(1, 0);
     mixj.clear();
+    seen.assign(atom->nmax, 0);
     const int inum = k.list->inum;
     const int *ilist = k.list->ilist, *numneigh = k.list->numneigh;
     int **firstneigh = k.list->firstneigh;
@@ -440,12 +441,20 @@ template <int DIM> void FixRsphApr::shepard(const RsphKernel &k)
         const int j = jlist[jj] & NEIGHMASK;
         if (wall[type[j]] || (pflag[j] & 1) == pi) continue;    // only active -> passive
         mixj.push_back(j);
+        if (level[type[i]] == level[type[j]]) seen[pi ? i : j] = 1;
       }
       if (mixj.size() > n0) {
         mixrow.push_back(i);
         mixstart.push_back((int) mixj.size());
       }
     }
+    // the passive particles seen from another rank's side of a pair, then every copy
+    commmode = COMM_SEEN;
+    if (newton) comm->reverse_comm(this);
+    for (int i = 0; i < nlocal; i++)
+      if (!wall[type[i]] && !(pflag[i] & 1)) seen[i] = 1;
+    comm->forward_comm(this);
+    commmode = COMM_SHEPARD;
   }
   const int nrow = (int) mixrow.size();
   for (int r = 0; r < nrow; r++) {
@@ -509,10 +518,15 @@ template <int DIM> void FixRsphApr::shepard(const RsphKernel &k)
   comm->forward_comm(this);
 }
 
-// forward: the interpolated rho, v and transport velocity of the passive particles
+// forward: the interpolated rho, v and transport velocity of the passive particles, or the seen
+// marks
 int FixRsphApr::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
+  if (commmode == COMM_SEEN) {
+    for (int k = 0; k < n; k++) buf[m++] = seen[list[k]];
+    return m;
+  }
   double **v = atom->v, **vest = atom->vest;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
@@ -526,6 +540,10 @@ int FixRsphApr::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*
 void FixRsphApr::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (commmode == COMM_SEEN) {
+    for (int i = first; i < first + n; i++) seen[i] = static_cast<int>(buf[m++]);
+    return;
+  }
   double **v = atom->v, **vest = atom->vest;
   for (int i = first; i < first + n; i++) {
     atom->rho[i] = buf[m++];
@@ -534,10 +552,14 @@ void FixRsphApr::unpack_forward_comm(int n, int first, double *buf)
   }
 }
 
-// reverse: the 5 Shepard sums (weight, rho, v) that ghosts collected
+// reverse: the 5 Shepard sums (weight, rho, v) that ghosts collected, or the seen marks
 int FixRsphApr::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (commmode == COMM_SEEN) {
+    for (int i = first; i < first + n; i++) buf[m++] = seen[i];
+    return m;
+  }
   for (int i = first; i < first + n; i++)
     for (int c = 0; c < 5; c++) buf[m++] = shep[5 * (size_t) i + c];
   return m;
@@ -546,6 +568,10 @@ int FixRsphApr::pack_reverse_comm(int n, int first, double *buf)
 void FixRsphApr::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (commmode == COMM_SEEN) {
+    for (int k = 0; k < n; k++) seen[list[k]] |= static_cast<int>(buf[m++]);
+    return;
+  }
   for (int k = 0; k < n; k++)
     for (int c = 0; c < 5; c++) shep[5 * (size_t) list[k] + c] += buf[m++];
 }

@@ -92,10 +92,12 @@ class FixRsphApr : public Fix, public RsphLevels {
   // the passive interpolation: the active-passive fluid pairs of pair rsph's neighbour list,
   // the only ones it reads: rows mixrow (atom i) with partners mixj[mixstart[r]..mixstart[r+1]),
   // in list order. Rebuilt with the list: the flags change only where it is rebuilt (refine()
-  // runs in pre_exchange)
+  // runs in pre_exchange); the same loop marks the seen passive particles (RsphLevels::seen)
   std::vector<int> mixrow, mixstart, mixj;
   bigint mix_built = -1;    // neighbor->ncalls when the list was made (-1: make it at the next call)
   std::vector<double> shep;    // 5 Shepard sums per atom (owned + ghost): weight, rho, v
+  enum { COMM_SHEPARD, COMM_SEEN };
+  int commmode = COMM_SHEPARD;    // what the comm functions carry
   template <int DIM> void shepard(const RsphKernel &);
 };
 

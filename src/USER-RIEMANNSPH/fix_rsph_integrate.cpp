@@ -329,17 +329,11 @@ void FixRsphIntegrate::setup(int /*vflag*/)
 double FixRsphIntegrate::cfl_limit_dt(bool *state_good)
 {
   double dtmin = 1e300, z = 0.0, pmin = 1.0;
-  const int *type = atom->type, *mask = atom->mask;
-  double **x = atom->x, **v = atom->v, *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
+  const int *type = atom->type;
+  double **v = atom->v, *rho = atom->rho;
   double **cut = force->pair->cutsq;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (state_good && (mask[i] & groupbit)) {
-      z += 0.0 * (x[i][0] + x[i][1] + x[i][2]) + 0.0 * (v[i][0] + v[i][1] + v[i][2]);
-      if (!fluid_.wall[type[i]]) {
-        z += 0.0 * (rho[i] + vol[i] + m[i]);
-        pmin = MIN(pmin, MIN(rho[i], MIN(vol[i], m[i])));
-      }
-    }
+    if (state_good) state_terms(i, z, pmin);
     if (!integrated(i)) continue;
     const int t = type[i];
     const double R = sqrt(cut[t][t]);
@@ -355,21 +349,23 @@ double FixRsphIntegrate::cfl_limit_dt(bool *state_good)
 }
 
 // fast pass: a sum of 0*value is NaN exactly where a value is NaN or infinite (a plain,
-// branch-light loop); the densities, volumes and masses of the fluid must stay > 0
+// branch-light loop); the densities, volumes and masses of the fluid must stay > 0. The terms
+// of atom i, added to z and pmin (the state is good where z == 0 and pmin > 0)
+void FixRsphIntegrate::state_terms(int i, double &z, double &pmin) const
+{
+  if (!(atom->mask[i] & groupbit)) return;
+  const double *x = atom->x[i], *v = atom->v[i];
+  z += 0.0 * (x[0] + x[1] + x[2]) + 0.0 * (v[0] + v[1] + v[2]);
+  if (fluid_.wall[atom->type[i]]) return;
+  const double rho = atom->rho[i], vol = atom->vfrac[i], m = atom->rmass[i];
+  z += 0.0 * (rho + vol + m);
+  pmin = MIN(pmin, MIN(rho, MIN(vol, m)));
+}
+
 bool FixRsphIntegrate::state_ok() const
 {
-  const int *mask = atom->mask, *type = atom->type;
-  double **x = atom->x, **v = atom->v, *rho = atom->rho, *vol = atom->vfrac, *m = atom->rmass;
   double z = 0.0, pmin = 1.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    z += 0.0 * (x[i][0] + x[i][1] + x[i][2]) + 0.0 * (v[i][0] + v[i][1] + v[i][2]);
-    if (fluid_.wall[type[i]]) continue;
-    z += 0.0 * (rho[i] + vol[i] + m[i]);
-    pmin = MIN(pmin, rho[i]);
-    pmin = MIN(pmin, vol[i]);
-    pmin = MIN(pmin, m[i]);
-  }
+  for (int i = 0; i < atom->nlocal; i++) state_terms(i, z, pmin);
   return z == 0.0 && pmin > 0.0;
 }
 

@@ -79,6 +79,7 @@ class FixRsphIntegrate : public Fix {
     bigint count;
   };
   bool state_ok() const;                 // local fast pass, no communication
+  void state_terms(int i, double &z, double &pmin) const;    // its terms for atom i
   BadState find_bad() const;             // collective
   void close_pair(tagint &a, tagint &b, double &r_dx) const;    // collective
   void check_state(bool at_setup);       // collective; an error if the state is bad

@@ -32,7 +32,7 @@ using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
 namespace {
-enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_FACE, COMM_WALLN, COMM_WFACES, COMM_WALLP, COMM_SEEN };
+enum { COMM_NONE, COMM_PASS1, COMM_GRAD, COMM_FACE, COMM_WALLN, COMM_WFACES, COMM_WALLP };
 constexpr int WN = 3 * MAX_FACES;    // face directions per wall particle (rsph_wall_normal.h)
 constexpr int FACESET = sizeof(FaceSet) / sizeof(double);    // a fluid particle's faces, packed
 static_assert(sizeof(FaceSet) == FACESET * sizeof(double), "FaceSet packs into doubles");
@@ -72,13 +72,12 @@ PairRsph::PairRsph(LAMMPS *lmp) : Pair(lmp)
   wall_tension = std::numeric_limits<double>::infinity();
   walldiv_mirror = 1;
   diss_limited = 0;
-  pres = csnd = icsq = lambda = nullptr;
+  lambda = nullptr;
   packed = nullptr;
   kinvR = kcoef = knorm = nullptr;
   acc = grad = gradc = normal = nullptr;
   nearpassive = nullptr;
   wn_built = -1;
-  seen_built = -1;
   any_wall = 0;
   want_wallp = wallp_on = 0;
   wallp_step = -1;
@@ -112,9 +111,6 @@ PairRsph::~PairRsph()
 
 void PairRsph::free_peratom()
 {
-  memory->destroy(pres);
-  memory->destroy(csnd);
-  memory->destroy(icsq);
   memory->destroy(lambda);
   memory->destroy(acc);
   memory->destroy(grad);
@@ -299,10 +295,7 @@ void PairRsph::grow()
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
   free_peratom();
-  memory->create(icsq, nmax, "pair:icsq");
   memory->create(packed, (bigint) nmax * (domain->dimension == 2 ? (int) Rec<2>::N : (int) Rec<3>::N), "pair:packed");
-  memory->create(pres, nmax, "pair:pres");
-  memory->create(csnd, nmax, "pair:csnd");
   memory->create(lambda, nmax, "pair:lambda");
   memory->create(acc, nmax, nacc, "pair:acc");
   memory->create(grad, nmax, ngrad, "pair:grad");
@@ -337,23 +330,7 @@ template <int DIM> void PairRsph::dispatch()
     wn_built = neighbor->ncalls;
     wall_normals<DIM>();
   }
-  if (pflag && seen_built != neighbor->ncalls) {
-    seen_built = neighbor->ncalls;
-    mark_seen();
-  }
 
-  // EOS once per atom (owned and ghost), so that the pair loop has no pow()
-  for (int i = 0; i < nall; i++) {
-    const int t = type[i];
-    if (wall[t]) {
-      pres[i] = csnd[i] = icsq[i] = 0.0;
-      continue;
-    }
-    const StiffenedEOS &e = fluid->eos_of(t);
-    pres[i] = e.pressure(rho[i]);
-    csnd[i] = e.sound_speed(rho[i]);
-    icsq[i] = 1.0 / (csnd[i] * csnd[i]);
-  }
   pack_state<DIM>();
 
   const int nn = force->newton_pair ? nall : atom->nlocal;
@@ -410,44 +387,6 @@ template <int DIM> void PairRsph::dispatch()
   }
 }
 
-/* refinement: seen[i] = 1 for the active fluid particles and for the passive ones that an
-   active particle of their level has in its neighbour list (within the cutoff plus the
-   skin), 0 for the rest (walls, passive particles deep in a finer box or in a buffer). The
-   passive flags change only on reneighbouring steps (fix rsph/apr) and no particle moves
-   half a skin between two builds, so a passive particle unseen at a build enters no active
-   kernel before the next: pass 1 skips its pairs with other unseen ones, whose sums only
-   it would read. Made afresh with each neighbour list, owned and ghost. */
-void PairRsph::mark_seen()
-{
-  const int nall = atom->nlocal + atom->nghost;
-  const int *type = atom->type;
-  if ((int) seen.size() < nall) seen.resize(atom->nmax);
-  for (int i = 0; i < nall; i++) seen[i] = 0;
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii], ti = type[i];
-    if (wall[ti]) continue;
-    const int pi = pflag[i] & 1;
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK, tj = type[j];
-      if (wall[tj] || lvl[ti] != lvl[tj] || pi == (pflag[j] & 1)) continue;
-      seen[pi ? i : j] = 1;
-    }
-  }
-  if (force->newton_pair) {
-    commstage = COMM_SEEN;
-    comm->reverse_comm(this);
-  }
-  for (int i = 0; i < atom->nlocal; i++)
-    if (!wall[type[i]] && !(pflag[i] & 1)) seen[i] = 1;
-  commstage = COMM_SEEN;
-  comm->forward_comm(this);
-  commstage = COMM_NONE;
-}
-
 // the records of every atom (owned and ghost): the state before pass 1, then v0 and the
 // forwarded gradients after it
 template <int DIM> void PairRsph::pack_state()
@@ -466,8 +405,11 @@ template <int DIM> void PairRsph::pack_state()
     q[R::RHO] = rho[j];
     q[R::VOL] = vol[j];
     q[R::TYPE] = type[j];
-    q[R::C] = csnd[j];
-    q[R::P] = pres[j];
+    // the EOS once per atom, so that the pair loops have no pow(); walls have none
+    const int t = type[j];
+    const StiffenedEOS *e = wall[t] ? nullptr : &fluid->eos_of(t);
+    q[R::C] = e ? e->sound_speed(rho[j]) : 0.0;
+    q[R::P] = e ? e->pressure(rho[j]) : 0.0;
   }
 }
 
@@ -498,6 +440,7 @@ template <int DIM, int NEWTON, int APR> void PairRsph::pass1()
   const double *const *x = atom->x;
   const double *const *v = atom->v;
   const double *rho = atom->rho, *vol = atom->vfrac;
+  const int *seen = APR ? levels->seen.data() : nullptr;    // (rsph_scheme.h)
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int inum = list->inum;
@@ -576,7 +519,8 @@ template <int DIM, int NEWTON, int APR> void PairRsph::pass1()
         const double *aw = &wall_accel[3 * (wi ? itype : jtype)];
         double hyd = 0.0;
         for (int a = 0; a < DIM; a++) hyd += (grav[a] - aw[a]) * sg * d[a];
-        drho = sg * rho[k] * hyd / (csnd[k] * csnd[k]);
+        const double ck = packed[R::N * k + R::C];
+        drho = sg * rho[k] * hyd / (ck * ck);
       } else {
         drho = q[R::RHO] - rhoi;
       }
@@ -640,7 +584,7 @@ template <int DIM> void PairRsph::finish_pass1()
     gradc[i][0] = gradc[i][1] = gradc[i][2] = 0.0;
     normal[i][0] = normal[i][1] = normal[i][2] = 0.0;
     for (int a = 0; a < 3; a++) vest[i][a] = v[i][a];
-    if (wall[type[i]] || (pflag && !seen[i])) {    // (pass 1 skipped an unseen passive one)
+    if (wall[type[i]] || (pflag && !levels->seen[i])) {    // (pass 1 skipped an unseen passive one)
       lambda[i] = 1.0;
       nearpassive[i] = 0;
       continue;
@@ -737,7 +681,8 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
     const double xi[3] = {x[i][0], x[i][1], x[i][2]};
     const double vi[3] = {v[i][0], v[i][1], v[i][2]};
     const double v0i[3] = {v0[i][0], v0[i][1], v0[i][2]};
-    const double rhoi = rho[i], Vi = vol[i], pi = pres[i], ci = csnd[i], icsqi = icsq[i];
+    const double rhoi = rho[i], Vi = vol[i], pi = pk[PK * i + R::P], ci = pk[PK * i + R::C];
+    const double icsqi = wi ? 0.0 : 1.0 / (ci * ci);
     const double *gi = grad[i];
     const double *kinvRi = kinvR[itype], *kcoefi = kcoef[itype];
     double fi[3] = {0.0, 0.0, 0.0}, dmi = 0.0, dvi = 0.0;
@@ -824,7 +769,7 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
           // beta = 1 (acoustic) or the dissipation limiter's share
           const double beta = DLIM ? dissipation_beta(uL, uR, 0.5 * (ci + cj)) : 1.0;
           const StarState st = acoustic_star(uL, pL, rhoL * ci, uR, pR, rhoR * cj, beta);
-          const double icm2 = 0.5 * (icsqi + 1.0 / (cj * cj));    // as icsq[j]
+          const double icm2 = 0.5 * (icsqi + 1.0 / (cj * cj));
           const double rhoE = 0.5 * (rhoL + rhoR) + (st.p - 0.5 * (pL + pR)) * icm2;
           // v_E: mean tangential velocity, Riemann normal velocity
           double vE[3], flux = 0.0, div = 0.0;
@@ -909,12 +854,12 @@ template <int DIM, int NEWTON, int LIM> void PairRsph::pass2()
                 nSn += (a == b ? 1.0 : 2.0) * nk[a] * nk[b] * Sk[sym<DIM>(a, b)];
             uk += limit(lim, 0.5 * dn * nSn, uw - uk);
           }
-          const double rk = rho[k], ck = csnd[k];
+          const double rk = rho[k], pK = pk[PK * k + R::P], ck = pk[PK * k + R::C];
           // hydrostatic continuation of the pressure into the wall
-          const double pR = pres[k] + rk * hyd;
+          const double pR = pK + rk * hyd;
           const double rR = rk + rk * hyd / (ck * ck);
           const double uR = 2.0 * uw - uk;
-          const StarState st = acoustic_star(uk, pres[k], rk * ck, uR, pR, rR * ck);
+          const StarState st = acoustic_star(uk, pK, rk * ck, uR, pR, rR * ck);
           if (wp && (wi || doj)) {    // p*_w: W_wk V_k-weighted, a separated pair holds 0
             const double wk = knorm[itype][jtype] * s1 * s1 * s1 * s1 * (5.0 - 4.0 * s1) * vol[k];
             wallp[2 * w] += (st.p < -wall_tension ? 0.0 : st.p) * wk;
@@ -956,10 +901,6 @@ int PairRsph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
       for (int a = 0; a < WN; a++) buf[m++] = wnorm[WN * list[k] + a];
     return m;
   }
-  if (commstage == COMM_SEEN) {
-    for (int k = 0; k < n; k++) buf[m++] = seen[list[k]];
-    return m;
-  }
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     for (int c = 0; c < ngrad; c++) buf[m++] = grad[j][c];
@@ -977,10 +918,6 @@ void PairRsph::unpack_forward_comm(int n, int first, double *buf)
   if (commstage == COMM_WALLN) {
     for (int i = first; i < first + n; i++)
       for (int a = 0; a < WN; a++) wnorm[WN * i + a] = buf[m++];
-    return;
-  }
-  if (commstage == COMM_SEEN) {
-    for (int i = first; i < first + n; i++) seen[i] = static_cast<int>(buf[m++]);
     return;
   }
   for (int i = first; i < first + n; i++) {
@@ -1004,10 +941,6 @@ int PairRsph::pack_reverse_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; i++) buf[m++] = wallp[2 * i], buf[m++] = wallp[2 * i + 1];
     return m;
   }
-  if (commstage == COMM_SEEN) {
-    for (int i = first; i < first + n; i++) buf[m++] = seen[i];
-    return m;
-  }
   if (commstage == COMM_WFACES) {
     for (int i = first; i < first + n; i++) {
       memcpy(&buf[m], &wfaces[i], sizeof(FaceSet));
@@ -1026,10 +959,6 @@ void PairRsph::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   if (commstage == COMM_WALLP) {
     for (int k = 0; k < n; k++) wallp[2 * list[k]] += buf[m++], wallp[2 * list[k] + 1] += buf[m++];
-    return;
-  }
-  if (commstage == COMM_SEEN) {
-    for (int k = 0; k < n; k++) seen[list[k]] |= static_cast<int>(buf[m++]);
     return;
   }
   if (commstage == COMM_WFACES) {
@@ -1280,7 +1209,7 @@ void PairRsph::read_restart_settings(FILE *fp)
 double PairRsph::memory_usage()
 {
   const int rec = domain->dimension == 2 ? (int) Rec<2>::N : (int) Rec<3>::N;
-  return (double) nmax * (5 + nacc + ngrad + 6 + rec) * sizeof(double) +
+  return (double) nmax * (2 + nacc + ngrad + 6 + rec) * sizeof(double) +
       (wallp.capacity() + wnorm.capacity() + facedist.capacity()) * sizeof(double) +
       wfaces.capacity() * sizeof(FaceSet) + (cjlist.capacity() + cjstart.capacity()) * sizeof(int);
 }

@@ -88,7 +88,6 @@ class PairRsph : public Pair {
   const struct RsphFluid *fluid;           // EOS per type, walls, gravity
   class RsphTransport *transport;          // fix rsph/shift between the passes, or nullptr
   int nmax;
-  double *pres, *csnd, *icsq;    // pressure, sound speed, 1/c^2: owned + ghost
   double **kinvR, **kcoef, **knorm;    // kernel constants per type pair
   double **acc;           // pass-1 sums, reverse-communicated
   double **grad;          // grad rho (d) then grad v (d*d, row a = component of v)
@@ -97,8 +96,6 @@ class PairRsph : public Pair {
   const int *wall;
   class RsphLevels *levels;    // the refinement (fix rsph/apr), nullptr without one
   const int *pflag;               // fix rsph/apr flags (owned + ghost), nullptr without refinement
-  std::vector<int> seen;          // refinement: active, or passive and in an active kernel (mark_seen)
-  bigint seen_built;
   std::vector<int> lvl;           // refinement level of each atom type (pairs of two levels skip)
   std::vector<double> wall_accel;    // 3 per type: the mirrored pressure is continued into
                                      // the wall with g - a_w (fix rsph/body's acceleration)
@@ -124,7 +121,6 @@ class PairRsph : public Pair {
   template <int DIM, int NEWTON, int APR> void pass1();
   template <int DIM, int NEWTON, int LIM> void pass2();
   template <int DIM> void dispatch();
-  void mark_seen();
   template <int DIM> void pack_state();
   template <int DIM> void pack_gradients();
   template <int DIM> void face_distances();

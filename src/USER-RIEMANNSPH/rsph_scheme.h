@@ -53,6 +53,13 @@ class RsphLevels {
   std::vector<int> level;    // per atom type, -1: not a refined fluid type
   int iflag = -1;            // index of i_rsph_apr in atom->ivector (-1 before fix rsph/apr's init)
   int level_of_type(int t) const { return t < (int) level.size() ? level[t] : -1; }
+  // per atom (owned + ghost), made with each neighbour list by interpolate_passive: 1 for the
+  // active fluid particles and for the passive ones that an active particle of their level has
+  // in its list, 0 for the rest. The passive flags change only on reneighbouring steps and no
+  // particle moves half a skin between two builds, so an unseen passive particle enters no
+  // active kernel of its level before the next list: pair rsph's pass 1 skips its pairs with
+  // other unseen ones, whose sums only they would read
+  std::vector<int> seen;
   // the passive particles take rho and v from the active ones around them: made by pair rsph
   // at the start of each of its force evaluations, on its neighbour list and kernel
   virtual void interpolate_passive(const RsphKernel &) = 0;

@@ -256,22 +256,18 @@ def test_pstar_integral_is_the_plate_force_at_impact(tmp_path):
     assert ip[-1] / fy < 0.95, ip[-1] / fy
 
 
-def run_lmp(tmp_path, nprocs, newton="on"):
+def run_entering_plate(out, nprocs, probe, extra="", dump="", newton="on"):
     """The flat plate of test_body_probe pushed 0.5 m/s into the water for 10 steps, through the
-    lmp binary on nprocs ranks side by side (the cut runs through the plate): its wall particles
-    lie above the water, so the pairs across the cut that a half list (newton on) keeps on the
-    water's rank have the wall particle as the ghost. Returns the probe record and the plate's
-    x, y, p*_w, S_w (compute rsph/atom 4, 5) by position (create_atoms numbers rank by rank)."""
-    out = tmp_path / f"np{nprocs}_{newton}"
+    lmp binary on nprocs ranks side by side (the cut runs through the plate), with the probe row
+    'pr' (0 to 0.2 m every 5 mm, then 'probe'), the commands 'extra' and a dump of the plate's x,
+    y and 'dump'. Returns the dump's last frame by position (create_atoms numbers rank by rank)."""
     out.mkdir()
-    f = out / "p.dat"
     (out / "in.plate").write_text(
         f"plugin load {PLUGIN}\nnewton {newton}\nprocessors * 1 1\n"
         + BASE.replace("set group all sph/rho 1001", "set group all sph/rho 1000")
         + "fix body plate rsph/body vel 0 -0.5 0\n"
-        + PLATE_PROBE.format(id="pr") + f"probes row 0 0.2 0.005 pstar yes file {f}\n"
-        + "compute st all rsph/atom\n"
-        + f"dump d plate custom 10 {out / 'plate.dump'} x y c_st[4] c_st[5]\n"
+        + PLATE_PROBE.format(id="pr") + f"probes row 0 0.2 0.005 {probe}\n" + extra
+        + f"dump d plate custom 10 {out / 'plate.dump'} x y {dump}\n"
         + "dump_modify d format float %.17g\nrun 10\n")
     cmd = [LMP, "-in", str(out / "in.plate"), "-log", "none", "-screen", "none"]
     if nprocs > 1:
@@ -281,7 +277,18 @@ def run_lmp(tmp_path, nprocs, newton="on"):
     d = (out / "plate.dump").read_text().split("ITEM: TIMESTEP\n")[-1].splitlines()
     w = np.array([list(map(float, x.split())) for x in d[8:]])
     key = np.round(w[:, :2] / 0.01).astype(int)      # lattice sites (the plate moved 0.4 dx)
-    return np.loadtxt(f), w[np.lexsort((key[:, 0], key[:, 1]))]
+    return w[np.lexsort((key[:, 0], key[:, 1]))]
+
+
+def run_lmp(tmp_path, nprocs, newton="on"):
+    """run_entering_plate with pstar: its wall particles lie above the water, so the pairs across
+    the cut that a half list (newton on) keeps on the water's rank have the wall particle as the
+    ghost. Returns the probe record and the plate's x, y, p*_w, S_w (compute rsph/atom 4, 5)."""
+    out = tmp_path / f"np{nprocs}_{newton}"
+    f = out / "p.dat"
+    w = run_entering_plate(out, nprocs, f"pstar yes file {f}", "compute st all rsph/atom\n",
+                           "c_st[4] c_st[5]", newton)
+    return np.loadtxt(f), w
 
 
 def test_pstar_on_two_ranks_and_newton_off(tmp_path):

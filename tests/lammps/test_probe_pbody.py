@@ -2,14 +2,13 @@
 force evaluation on the wall particles under the face (the forces fix rsph/body sums), at face
 points (the probe file) and per atom (f_ID); its face integral against fix rsph/body's force."""
 import math
-import subprocess
 
 import numpy as np
 import pytest
 
-from conftest import LMP, PLUGIN, child_env, error_of, open_lammps
+from conftest import error_of, open_lammps
 from test_body_probe import BASE, p_eos
-from test_probe_anywhere import PLATE3D, PLATE_PROBE, PROBES3D, floor_tank
+from test_probe_anywhere import PLATE3D, PLATE_PROBE, PROBES3D, floor_tank, run_entering_plate
 
 from riemannsph import probes
 from riemannsph.scenes import PlateScene
@@ -173,30 +172,15 @@ def test_pbody_sampled_at_a_rate(tmp_path):
 
 
 def run_lmp(tmp_path, nprocs):
-    """The flat plate of test_body_probe pushed 0.5 m/s into the water for 10 steps through the
-    lmp binary on nprocs ranks side by side (the cut runs through the plate and the row): pbody
-    at 5 face points and the plate's per-atom values, written to 17 digits."""
+    """run_entering_plate (test_probe_anywhere) with pbody: pbody at 5 face points and the
+    plate's per-atom values, written to 17 digits."""
     out = tmp_path / f"np{nprocs}"
-    out.mkdir()
     ks = (1, 11, 21, 31, 41)
     pr = " ".join(f"$(f_pr[{41 + k}]:%.17g)" for k in ks)
-    (out / "in.plate").write_text(
-        f"plugin load {PLUGIN}\nprocessors * 1 1\n"
-        + BASE.replace("set group all sph/rho 1001", "set group all sph/rho 1000")
-        + "fix body plate rsph/body vel 0 -0.5 0\n"
-        + PLATE_PROBE.format(id="pr") + f"probes row 0 0.2 0.005 pbody yes file {out / 'p.dat'}\n"
-        + f'fix pp all print 1 "{pr} $(f_body[2]:%.17g)" file {out / "pb.dat"} screen no\n'
-        + f"dump d plate custom 10 {out / 'plate.dump'} x y f_pr\n"
-        + "dump_modify d format float %.17g\nrun 10\n")
-    cmd = [LMP, "-in", str(out / "in.plate"), "-log", "none", "-screen", "none"]
-    if nprocs > 1:
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
-    r = subprocess.run(cmd, cwd=out, timeout=600, env=child_env(), capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    d = (out / "plate.dump").read_text().split("ITEM: TIMESTEP\n")[-1].splitlines()
-    w = np.array([list(map(float, x.split())) for x in d[8:]])
-    key = np.round(w[:, :2] / 0.01).astype(int)
-    return np.loadtxt(out / "pb.dat"), w[np.lexsort((key[:, 0], key[:, 1]))]
+    w = run_entering_plate(out, nprocs, f"pbody yes file {out / 'p.dat'}",
+                           f'fix pp all print 1 "{pr} $(f_body[2]:%.17g)" file {out / "pb.dat"} screen no\n',
+                           "f_pr")
+    return np.loadtxt(out / "pb.dat"), w
 
 
 def test_pbody_on_two_ranks(tmp_path):
