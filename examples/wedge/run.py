@@ -27,6 +27,22 @@ from riemannsph.scenes import WedgeScene  # noqa: E402
 
 B, V, RHO = 0.1, 1.0, 1000.0
 WINDOW = (0.3, 0.85)        # part of the run (of its end time) over which rates are fitted
+CDX_STEP = 10               # width of the c/dx windows of the force rate (force_rate_by_cdx)
+
+
+def force_rate_by_cdx(sc, tf, F, slope_mlm):
+    """the force rate over the MLM's in windows of Wagner's half-width in spacings, c' t / dx. A wedge
+    at constant speed without gravity has no length but dx: the run at B/dx = 2N is the run at N
+    carried on to twice the c/dx (until the flow nears the chine), so this is the convergence with
+    the spacing, from one run"""
+    cdx = theory.wagner_gamma(sc.beta) * sc.V * tf / sc.dx
+    top = cdx[np.searchsorted(tf, WINDOW[1] * sc.t_end)]
+    rows = []
+    for lo in range(CDX_STEP, int(top) - CDX_STEP + 1, CDX_STEP):
+        w = (cdx >= lo) & (cdx < lo + CDX_STEP)
+        if w.sum() > 5:
+            rows.append([lo, lo + CDX_STEP, float(np.polyfit(tf[w], F[w], 1)[0] / slope_mlm)])
+    return rows
 
 
 def analyse(sc, out):
@@ -63,6 +79,7 @@ def analyse(sc, out):
         ib = np.argmax(Pb, axis=1)
         extra = dict(cp_max_body=float(np.mean(Pb[np.arange(len(tp)), ib][w]) / q),
                      pbody_force_ratio=ratio(Pb))
+    extra["force_rate_by_cdx"] = force_rate_by_cdx(sc, tf, F, slope_mlm)
     return dict(**extra, probe_force_ratio=ratio(P), beta=sc.beta, bdx=round(B / sc.dx), dx=sc.dx, c0=sc.c0, t_end=sc.t_end, half=sc.half, t0=t0,
                 contact_lead_dx=(t_geom - t0) * sc.V / sc.dx,
                 force_slope_ratio=slope / slope_mlm,
@@ -96,7 +113,7 @@ def plot(cases, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4))
+    fig, ax = plt.subplots(1, 4, figsize=(20, 4))
     for sc, r in cases:
         out = Path(sc.out)
         t0 = r["t0"]
@@ -124,6 +141,16 @@ def plot(cases, path):
         wall = [r["wall"] for r in rs]
         ax[2].loglog(wall, [abs(r["force_slope_ratio"] - 1) for r in rs], mark + "-", label=f"force rate, {beta:g} deg")
         ax[2].loglog(wall, [abs(r["half_width_ratio"] - 1) for r in rs], mark + "--", label=f"half-width, {beta:g} deg")
+    for sc, r in cases:
+        rc = np.array(r["force_rate_by_cdx"])
+        if len(rc):
+            ax[3].plot(0.5 * (rc[:, 0] + rc[:, 1]), rc[:, 2], "o-", ms=3,
+                       label=f"{sc.beta:g} deg, B/dx {r['bdx']}, c0 {r['c0'] / (theory.wagner_gamma(sc.beta) * V):.0f} c'")
+    for beta in sorted({sc.beta for sc, _ in cases}):
+        ax[3].axvline(theory.wagner_jet_cdx(beta), color="0.6", lw=0.8, ls=":")
+    ax[3].axhline(1.0, color="k", lw=0.8, ls="--")
+    ax[3].set(xlabel="c / dx (Wagner's half-width in spacings)", ylabel="dF/dt : MLM",
+              title="force rate against c/dx (: jet thickness = dx)", xscale="log")
     ax[2].set(xlabel="run time (s, 1 core)", ylabel="relative error", title="error against run time (B/dx 50, 100, ...)")
     ax[0].set(xlabel="t / t_end", ylabel="F / (rho V^3 t_end)", title="force (-- MLM, : Wagner)")
     ax[1].set(xlabel="x / c_Wagner", ylabel="C_p = 2p/(rho V^2)", title="face pressure at 0.7 t_end", ylim=(0, None))
@@ -172,6 +199,13 @@ def main(argv=None):
                    Check("wedge", f"half-width / Wagner {name}", row["half_width_ratio"], 1.0, 0.05, "rel", **common,
                          note=f"at t - t0 = {r['half_width_time']:.4g} s"),
                    Check("wedge", f"fluid inside the wedge {name}", row["inside"], 0, 0, "max", **common)]
+    print("force rate : MLM in windows of c/dx (one self-similar problem at every B/dx; the Wagner jet is a "
+          "spacing thick at c/dx = " + ", ".join(f"{theory.wagner_jet_cdx(b):.0f} ({b:g} deg)" for b in a.beta) + ")")
+    for sc, r in cases:
+        row = next(x for x in rows if x["beta"] == r["beta"] and x["bdx"] == r["bdx"] and x["c0"] == r["c0"])
+        row["force_rate_by_cdx"] = r["force_rate_by_cdx"]
+        print(f"  {r['beta']:g} deg B/dx {r['bdx']} c0 {row['mach']:.0f} c': " +
+              " ".join(f"{lo}-{hi} {x:.2f}" for lo, hi, x in r["force_rate_by_cdx"]))
     (out / "summary.json").write_text(json.dumps(rows, indent=1))
     plot(cases, out / "wedge.png")
     print(f"plot: {out / 'wedge.png'}")

@@ -60,6 +60,18 @@ def wagner_half_width(V, t, beta_deg):
     return wagner_gamma(beta_deg) * V * t
 
 
+def wagner_jet_thickness(c, beta_deg):
+    """Thickness of the spray jet in Wagner's inner solution, delta = pi V^2 c / (8 (dc/dt)^2)
+    (Howison, Ockendon & Wilson 1991, J. Fluid Mech. 222; recalled, not checked against the
+    paper here): for a wedge at constant speed, c tan^2(beta) / (2 pi)."""
+    return c * math.tan(math.radians(beta_deg)) ** 2 / (2.0 * math.pi)
+
+
+def wagner_jet_cdx(beta_deg):
+    """The half-width c/dx at which Wagner's jet is one spacing thick: 2 pi / tan^2(beta)."""
+    return 1.0 / wagner_jet_thickness(1.0, beta_deg)
+
+
 def wagner_cp(x, c, beta_deg):
     """Wagner's outer pressure coefficient 2p/(rho V^2) at |x| < c (physics.md 4.1):
     (pi / tan beta) / sqrt(1 - x^2/c^2) - (x^2/c^2) / (1 - x^2/c^2)."""

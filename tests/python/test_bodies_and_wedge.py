@@ -127,3 +127,14 @@ def test_progress_reads_time_and_step_from_thermo_lines():
     assert st["step"] == 100 and st["time"] == pytest.approx(0.0012)
     st = parse_thermo(["   Step          v_T            Dt   ", "  200   0.5   1e-4"], {})
     assert st["time"] == 0.5
+
+
+def test_wagner_jet_thickness_is_the_inner_solution_for_a_wedge():
+    # delta = pi V^2 c / (8 (dc/dt)^2) with c = c' t, dc/dt = c' = V pi / (2 tan beta)
+    for beta in (10.0, 20.0, 30.0):
+        V, t = 2.0, 0.01
+        cdot = theory.wagner_gamma(beta) * V
+        c = cdot * t
+        assert theory.wagner_jet_thickness(c, beta) == pytest.approx(math.pi * V * V * c / (8 * cdot ** 2), rel=1e-12)
+        assert theory.wagner_jet_thickness(theory.wagner_jet_cdx(beta), beta) == pytest.approx(1.0)
+    assert theory.wagner_jet_cdx(20.0) == pytest.approx(47.4, abs=0.1)
