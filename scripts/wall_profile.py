@@ -15,8 +15,7 @@ def frames(path):
             if not head[0]: return
             step, n = int(head[1]), int(head[3])
             yield step, np.loadtxt([f.readline() for _ in range(n)], ndmin=2)
-import re
-log = open(sys.argv[3] if len(sys.argv) > 3 else out + "/../dbw80d.log").read().splitlines()
+log = open(sys.argv[3]).read().splitlines()
 st, tt = [], []
 for l in log:
     f = l.split()
