@@ -9,33 +9,13 @@ OUT holds snap.dump (columns id type x y z c_st[1]) and log.lammps of the run.
 """
 import argparse
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
 
-
-def frames(path):
-    with open(path) as f:
-        while True:
-            head = [f.readline() for _ in range(9)]
-            if not head[0]:
-                return
-            step, n = int(head[1]), int(head[3])
-            yield step, np.loadtxt([f.readline() for _ in range(n)], ndmin=2)
-
-
-def step_time(log):
-    """(steps, times) of the thermo lines of a log (step and time in its first two columns)"""
-    st, tt = [], []
-    for line in Path(log).read_text().splitlines():
-        f = line.split()
-        if len(f) >= 4 and f[0].isdigit():
-            try:
-                st.append(int(f[0]))
-                tt.append(float(f[1]))
-            except ValueError:
-                st = st[:len(tt)]
-    return np.array(st), np.array(tt)
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from riemannsph.dump import frames, step_time  # noqa: E402
 
 
 def main(argv=None):

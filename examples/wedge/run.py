@@ -184,7 +184,7 @@ def main(argv=None):
         row = {k: r[k] for k in ("beta", "bdx", "c0", "half", "force_slope_ratio", "force_slope_wagner_ratio",
                                  "half_width_ratio", "half_width_ratio_geom", "contact_lead_dx", "root_speed_ratio",
                                  "cp_max", "cp_max_wagner", "cp_max_x_over_c", "inside", "wall", "probe_force_ratio",
-                                 "particle_steps_per_s", "natoms", "steps")}
+                                 "particle_steps_per_s", "natoms", "steps", "force_rate_by_cdx")}
         row.update({k: r.get(k, float("nan")) for k in ("cp_max_body", "pbody_force_ratio")})
         row["mach"] = r["c0"] / (theory.wagner_gamma(r["beta"]) * V)
         rows.append(row)
@@ -201,11 +201,9 @@ def main(argv=None):
                    Check("wedge", f"fluid inside the wedge {name}", row["inside"], 0, 0, "max", **common)]
     print("force rate : MLM in windows of c/dx (one self-similar problem at every B/dx; the Wagner jet is a "
           "spacing thick at c/dx = " + ", ".join(f"{theory.wagner_jet_cdx(b):.0f} ({b:g} deg)" for b in a.beta) + ")")
-    for sc, r in cases:
-        row = next(x for x in rows if x["beta"] == r["beta"] and x["bdx"] == r["bdx"] and x["c0"] == r["c0"])
-        row["force_rate_by_cdx"] = r["force_rate_by_cdx"]
-        print(f"  {r['beta']:g} deg B/dx {r['bdx']} c0 {row['mach']:.0f} c': " +
-              " ".join(f"{lo}-{hi} {x:.2f}" for lo, hi, x in r["force_rate_by_cdx"]))
+    for row in rows:
+        print(f"  {row['beta']:g} deg B/dx {row['bdx']} c0 {row['mach']:.0f} c': " +
+              " ".join(f"{lo}-{hi} {x:.2f}" for lo, hi, x in row["force_rate_by_cdx"]))
     (out / "summary.json").write_text(json.dumps(rows, indent=1))
     plot(cases, out / "wedge.png")
     print(f"plot: {out / 'wedge.png'}")

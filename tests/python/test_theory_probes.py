@@ -251,3 +251,14 @@ def test_sensor_width_compares_the_sensor_peaks_with_the_point_values(tmp_path, 
     np.savetxt(run / "probes.dat", np.loadtxt(run / "probes.dat")[:, :11], header="probes (s): " + " ".join(map(str, s)))
     with pytest.raises(SystemExit, match="no sensor columns"):
         compare(run, 4.0, 1.0, after=0.0)
+
+
+def test_dump_frames_take_their_times_from_the_thermo(tmp_path):
+    from riemannsph.dump import timed_frames
+    frame = "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp\n0 1\n0 1\n0 1\n" \
+            "ITEM: ATOMS id x y\n1 0.1 0.2\n2 0.3 {}\n"
+    (tmp_path / "d.dump").write_text(frame.format(0, 0.4) + frame.format(10, 0.5))
+    (tmp_path / "log").write_text("   Step   Time   Dt   CPU\n  0   0.0   1e-3   0\n  20   0.02   1e-3   1\nLoop time\n")
+    got = list(timed_frames(tmp_path / "d.dump", tmp_path / "log"))
+    assert [t for t, _ in got] == pytest.approx([0.0, 0.01])
+    assert got[1][1].shape == (2, 3) and got[1][1][1, 2] == 0.5
