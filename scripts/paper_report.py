@@ -202,7 +202,8 @@ def walldiv(c):
 
 # pair rsph's limiter and dissipation, the ditching run's shifting speed (its vertical speed V) and its
 # sound speed (the real one; a softer water is a cheaper proxy, not a point of a series); runs before
-# 2026-12-14 record neither and used these (nor the dissipation, before 2026-12-15)
+# 2026-12-14 record neither and used these (nor the dissipation, before 2026-12-15); wallstate particle
+# is the series' scheme (pair rsph's default until 2026-12-20: runs since record muscl, and are apart)
 DEFAULT_SCHEME = dict(limiter="minmod", shift_uref=1.5, dissipation="acoustic", wallstate="particle", c0=1480.0)
 
 

@@ -71,9 +71,10 @@ def main(argv=None):
                          "or with its own velocity (body: the runs before 2026-12-14)")
     ap.add_argument("--dissipation", default="", choices=("", "acoustic", "limited"),
                     help="pair rsph dissipation: acoustic (default) or limited (Zhang, Hu & Adams 2017)")
-    ap.add_argument("--wallstate", default="particle", choices=("particle", "muscl"),
-                    help="pair rsph wallstate: the mirror Riemann problem at the plate takes the water "
-                         "particle's normal velocity (default) or reconstructs it to the pair midpoint")
+    ap.add_argument("--wallstate", default="muscl", choices=("particle", "muscl"),
+                    help="pair rsph wallstate: the mirror Riemann problem at the plate reconstructs the water "
+                         "particle's normal velocity to the pair midpoint (default) or takes it at the particle "
+                         "(particle: the runs before 2026-12-20)")
     ap.add_argument("--cfl", type=float, default=0.375, help="fix rsph/integrate cfl (time step / (R/(c + |v|)))")
     ap.add_argument("--skin", type=float, default=0.3, help="neighbour skin in finest spacings")
     ap.add_argument("--uref", type=float, default=0.0, help="shifting reference speed (0: the vertical speed V)")
@@ -141,7 +142,7 @@ def main(argv=None):
                     out=str(out), balance=a.balance if comm is not None and comm.size > 1 else 0,
                     dim=a.dim, span=a.span, length=a.zwidth,
                     box_nest=a.nest, box_nest_at=nest_at, box_margin=a.margin, box_below=a.below, box_frame=a.boxes, shift_uref=a.uref,
-                    limiter=a.limiter, separation=a.separation, walldiv=a.walldiv, wallstate=a.wallstate if a.wallstate != "particle" else "", dissipation=a.dissipation, cfl=a.cfl, skin=a.skin,
+                    limiter=a.limiter, separation=a.separation, walldiv=a.walldiv, wallstate=a.wallstate, dissipation=a.dissipation, cfl=a.cfl, skin=a.skin,
                     restart_every=a.restart_every, resume=resume,
                     snapshots=a.snapshots if a.dim == 2 else 0)
     if root:

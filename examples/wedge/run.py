@@ -6,7 +6,8 @@ Korobkin 2004), the spray root's position and speed against Wagner's c(t).
     python examples/wedge/run.py                       # CI size: B/dx = 50, both angles
     python examples/wedge/run.py --bdx 50 100 200      # the convergence study of the README
 
-The half-width is compared at the time since the contact that the force shows (see analyse).
+The half-width (the position of the pressure peak) is compared at the time since the contact that
+the force shows (see analyse), over the fit window.
 """
 import argparse
 import json
@@ -196,8 +197,10 @@ def main(argv=None):
         common = dict(wall_s=r["wall"], particles=r["natoms"], steps=r["steps"])
         name = f"{r['beta']:g}deg B/dx={r['bdx']}" + (f" c0={row['mach']:.0f}c'" if len(a.mach) > 1 else "")
         checks += [Check("wedge", f"force rate / MLM {name}", row["force_slope_ratio"], 1.0, 0.10, "rel", **common),
-                   Check("wedge", f"half-width / Wagner {name}", row["half_width_ratio"], 1.0, 0.05, "rel", **common,
-                         note=f"at t - t0 = {r['half_width_time']:.4g} s"),
+                   # the peak's position over the fit window, not one sample: at c/dx ~ 45 (the 20 deg
+                   # CI run's end) the spray root's transition moves the single peak by a probe or two
+                   Check("wedge", f"half-width / Wagner, fit window {name}", row["cp_max_x_over_c"], 1.0, 0.05, "rel",
+                         **common, note=f"at the window's end {row['half_width_ratio']:.3f}"),
                    Check("wedge", f"fluid inside the wedge {name}", row["inside"], 0, 0, "max", **common)]
     print("force rate : MLM in windows of c/dx (one self-similar problem at every B/dx; the Wagner jet is a "
           "spacing thick at c/dx = " + ", ".join(f"{theory.wagner_jet_cdx(b):.0f} ({b:g} deg)" for b in a.beta) + ")")

@@ -136,14 +136,14 @@ void PairRsph::allocate()
 }
 
 /* pair_style rsph [support R/dx] [limiter minmod|vanleer|none|first] [separation P]
-                   [walldiv mirror|body] [dissipation acoustic|limited] [wallstate particle|muscl] */
+                   [walldiv mirror|body] [dissipation acoustic|limited] [wallstate muscl|particle] */
 void PairRsph::settings(int narg, char **arg)
 {
   support = (domain->dimension == 3) ? 3.0 : 4.0;
   limiter = Limiter::MINMOD;
   wall_tension = std::numeric_limits<double>::infinity();
   walldiv_mirror = 1;
-  wall_muscl = 0;
+  wall_muscl = 1;    // the wall Riemann problem at the interface, as fluid pairs pose theirs
   diss_limited = 0;
   // keyword WORD with WORD one of names: its index in names, or an error that lists them
   auto word = [&](int iarg, std::initializer_list<const char *> names) -> int {

@@ -51,6 +51,7 @@ class PairRsph : public Pair {
   int walldiv_mirror;     // 1: the wall enters div v0 as the fluid's mirror image (default)
   int wall_muscl;         // 1: the fluid's normal velocity is reconstructed to the fluid-wall
                           // midpoint (limited, as fluid pairs) before the mirror Riemann problem
+                          // (default); 0: the particle's own (wallstate particle)
   double **dx;       // particle spacing per type pair; R = support * dx
   double **cut;      // kernel support radius R per type pair
 

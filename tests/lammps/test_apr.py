@@ -154,8 +154,14 @@ def test_turned_box_refines_the_turned_region_and_keeps_the_mass(lmp):
         inbox = ((xr >= lo) & (xr < hi)).all(axis=1)
         fine, coarse, act = s["type"] == types[1], s["type"] == 1, (flag & 1) == 0
         assert (fine & inbox).sum() == pytest.approx(0.5 * 0.2 / 0.025 ** 2, abs=2)    # 160
-        # the active particles tile the water once: fine ones inside the box, coarse ones outside
-        assert (act[fine] == inbox[fine]).all() and (act[coarse] != inbox[coarse]).all()
+        # the active particles tile the water once: fine ones inside the box, coarse ones outside.
+        # fix rsph/apr decides in pre_exchange, before the step's last stage moves the particles:
+        # one within a step's travel of an edge may be read here on the other side (seen: 6e-7 m)
+        travel = 2 * np.abs(s["v"]).max() * lmp.extract_global("dt")
+        edge = (np.abs(xr - lo) < travel).any(axis=1) | (np.abs(xr - hi) < travel).any(axis=1)
+        assert edge.sum() <= 2, edge.sum()
+        ok = ~edge
+        assert (act[fine & ok] == inbox[fine & ok]).all() and (act[coarse & ok] != inbox[coarse & ok]).all()
         # no fine particle farther out than the buffer (a coarse and a fine kernel radius)
         grow = 4 * 0.05 + 4 * 0.025
         assert ((xr[fine] >= lo - grow) & (xr[fine] < hi + grow)).all()

@@ -79,10 +79,10 @@ def test_restart_keeps_the_dissipation_limiter(tmp_path):
 
 
 def test_restart_keeps_the_wall_state(tmp_path):
-    """pair rsph wallstate muscl rides in the restart file: the dam break continued from it
-    follows the run that wrote it, and a run without the keyword does not (the water running
+    """pair rsph wallstate (here particle, not the default) rides in the restart file: the dam
+    break continued from it follows the run that wrote it, and a run without the keyword does not (the water running
     along the floor has a normal velocity gradient at the wall, so the flag matters there)."""
-    a, b = continued_from_restart(tmp_path, {"limiter": "minmod wallstate muscl"})
+    a, b = continued_from_restart(tmp_path, {"limiter": "minmod wallstate particle"})
     L = run_dambreak({"nx": 10, "nrun": 200, "out": tmp_path})
     c = state(L)
     L.close()

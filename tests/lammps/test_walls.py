@@ -42,9 +42,10 @@ def piston_tube(lmp, U, dx=0.01, c0=20.0, pair="", restart=None):
     return x, t, p, v, time, volume
 
 
-# wallstate muscl: the normal velocity at a uniformly moving wall has no gradient to reconstruct,
-# so the hammer is the same; a wrong sign or distance in the reconstruction would spoil it
-@pytest.mark.parametrize("pair", ["", "wallstate muscl"])
+# wallstate muscl (the default): the normal velocity at a uniformly moving wall has no gradient to
+# reconstruct, so the hammer is the same as with the particle state; a wrong sign or distance in the
+# reconstruction would spoil it
+@pytest.mark.parametrize("pair", ["", "wallstate particle"])
 def test_piston_water_hammer(lmp, pair):
     U, c0 = 0.2, 20.0
     x, t, p, v, time, _ = piston_tube(lmp, U, c0=c0, pair=pair)
@@ -164,7 +165,7 @@ run 0
 
 @pytest.mark.parametrize("U", [0.2, -0.2])
 @pytest.mark.parametrize("pair, restart, tol", [("", False, 0.003), ("walldiv mirror", True, 0.003),
-                                                ("wallstate muscl", True, 0.003),
+                                                ("wallstate particle", True, 0.003),
                                                 ("walldiv body", False, None),
                                                 ("walldiv body", True, None)])
 def test_piston_sweeps_the_water_volume(lmp, tmp_path, U, pair, restart, tol):
@@ -224,8 +225,8 @@ def test_wall_state_reconstructed_to_the_midpoint_pushes_less():
     the next rows. Measured: 41% of the total push, the first row's within 18% (its remainder is
     the fluid pairs' part, the same in both). A reconstruction with the wrong sign or distance
     pushes harder than the particle state."""
-    rows_p, total_p = converging_water_push("")
-    rows_m, total_m = converging_water_push("wallstate muscl")
+    rows_p, total_p = converging_water_push("wallstate particle")
+    rows_m, total_m = converging_water_push("")    # the default
     assert total_p > 0 and 0 < total_m < 0.5 * total_p, (total_m, total_p)
     assert abs(rows_m[0]) < 0.25 * abs(rows_p[0]), (rows_m, rows_p)
     # beyond the wall's kernel (rows 3-5) nothing changes

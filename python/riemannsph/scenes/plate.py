@@ -43,7 +43,7 @@ class PlateScene:
     dissipation: str = ""           # pair rsph dissipation ('' = its default, acoustic; 'limited')
     walldiv: str = ""               # pair rsph walldiv ('' = its default, mirror; 'body': the form
     #                                 before 2026-12-14)
-    wallstate: str = ""             # pair rsph wallstate ('' = its default, particle; 'muscl')
+    wallstate: str = ""             # pair rsph wallstate ('' = its default, muscl; 'particle')
     shift_uref: float = 0.0         # reference speed of the shifting law (0: the vertical speed U)
     out: str = "out/plate"
     edge_x: float = 0.0
