@@ -112,3 +112,16 @@ def test_dambreak_against_wall_does_not_leak(tmp_path):
     fx, fy = x[t == 1, 0], x[t == 1, 1]
     L = round(1.61 / dx) * dx    # the input's tank: whole spacings, the right wall's face at L
     assert fx.min() > -0.25 * dx and fx.max() < L + 0.25 * dx and fy.min() > -0.25 * dx
+
+
+def test_plateau_profile_reads_the_sensors_twice(tmp_path):
+    """examples/dambreak_wall/plateau_profile.py: 12 sensors up the wall, read at 4.2 mm and again
+    at 15 mm. At H/dx = 10 (dx = 30 mm) both windows are two spacings wide, so the two sets read
+    the same; the water that has reached the wall presses on it more at the floor than higher up."""
+    sys.path.insert(0, str(ROOT / "examples" / "dambreak_wall"))
+    import plateau_profile as pp
+    r = pp.run_profile(10, tmp_path / "p10", reuse=False, tend=5.5)    # 2 s
+    assert len(r["pbody"]) == len(pp.HEIGHTS) == len(r["pbody_wide"]) == len(r["sensor"])
+    np.testing.assert_allclose(r["pbody_wide"], r["pbody"], rtol=1e-12)
+    assert r["pbody"][0] > 0.3 and r["pbody"][0] > 2 * r["pbody"][-1], r["pbody"]
+    assert r["sensor"][0] > 0.3, r["sensor"]

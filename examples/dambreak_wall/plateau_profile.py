@@ -3,8 +3,8 @@
 face and the stress the wall feels (pbody), at 12 heights, each sensor 4.2 mm across and again
 15 mm across (one window at every resolution), against the experiment's four sensors.
 
-    python profile.py --hdx 40 80 160 --np 2     # runs what is not finished in --out, then the plot
-    python profile.py --hdx 40 80 160 --reuse    # the table and plot from the finished runs
+    python plateau_profile.py --hdx 40 80 160 --np 2     # runs what is not finished in --out, then the plot
+    python plateau_profile.py --hdx 40 80 160 --reuse    # the table and plot from the finished runs
 
 Outputs in out/dambreak_wall/profile/: profile.png, profile.json, rsph_N/ (probes.dat, probes_wide.dat).
 """
