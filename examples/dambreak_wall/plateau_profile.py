@@ -9,6 +9,7 @@ face and the stress the wall feels (pbody), at 12 heights, each sensor 4.2 mm ac
 Outputs in out/dambreak_wall/profile/: profile.png, profile.json, rsph_N/ (probes.dat, probes_wide.dat).
 """
 import argparse
+import importlib.util
 import json
 import os
 import subprocess
@@ -19,8 +20,10 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-import run as dbw  # noqa: E402  (examples/dambreak_wall/run.py)
+# examples/dambreak_wall/run.py under a name of its own (other examples have a run.py too)
+_spec = importlib.util.spec_from_file_location("dambreak_wall_run", HERE / "run.py")
+dbw = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(dbw)
 from riemannsph.probes import read_probe_columns  # noqa: E402
 from riemannsph.progress import follow_log  # noqa: E402
 
