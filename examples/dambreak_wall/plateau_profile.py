@@ -11,10 +11,6 @@ Outputs in out/dambreak_wall/profile/: profile.png, profile.json, rsph_N/ (probe
 import argparse
 import importlib.util
 import json
-import os
-import subprocess
-import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -25,27 +21,15 @@ _spec = importlib.util.spec_from_file_location("dambreak_wall_run", HERE / "run.
 dbw = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(dbw)
 from riemannsph.probes import read_probe_columns  # noqa: E402
-from riemannsph.progress import follow_log  # noqa: E402
 
 HEIGHTS = (0.003, 0.0075, 0.015, 0.0225, 0.03, 0.04, 0.05, 0.065, 0.08, 0.1, 0.13, 0.16)
 WIDE = 0.015
 
 
 def run_profile(hdx, out, nprocs=1, reuse=True, H=0.3, tend=8.0):
-    out.mkdir(parents=True, exist_ok=True)
-    log = out / "log.lammps"
-    if not (reuse and dbw.finished(log)):
-        plugin = os.environ.get("RSPH_PLUGIN", str(dbw.ROOT / "build" / "riemannsphplugin.so"))
-        cmd = dbw.lmp_command(nprocs) + [
-            "-in", str(HERE / "in.dambreak_wall"), "-log", str(log), "-screen", "none", "-nocite",
-            "-var", "plugin", plugin, "-var", "out", str(out), "-var", "H", str(H), "-var", "Hdx", str(hdx),
-            "-var", "tend", str(tend), "-var", "probe_y", " ".join(f"{y:g}" for y in HEIGHTS),
-            "-var", "nprobe", str(len(HEIGHTS)), "-var", "wide", str(WIDE), "-var", "probeopt", "pbody yes pstar yes"]
-        print(f"      rsph      H/dx = {hdx} on {nprocs} rank(s), {len(HEIGHTS)} sensors (log: {log})", flush=True)
-        t0 = time.perf_counter()
-        with follow_log(log, tend, desc=f"profile H/dx={hdx}"):
-            subprocess.run(cmd, check=True, cwd=HERE)
-        (out / "wall_s").write_text(f"{time.perf_counter() - t0:.3f}\n")
+    """the 12 sensors at both widths (run unless reuse finds the run in out): plateaus per height"""
+    dbw.launch(hdx, out, H, tend, nprocs, (("probe_y", " ".join(f"{y:g}" for y in HEIGHTS)), ("nprobe", len(HEIGHTS)),
+                                          ("wide", WIDE), ("probeopt", "pbody yes pstar yes")), reuse, desc="profile")
     res = {"hdx": hdx}
     for f, tag in (("probes.dat", ""), ("probes_wide.dat", "_wide")):
         r = read_probe_columns(out / f)

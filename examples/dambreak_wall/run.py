@@ -69,22 +69,30 @@ def finished(log):
     return loop[-1] if loop else None
 
 
-def run_rsph(hdx, out, H=0.3, tend=8.0, nprocs=1, pair="", shift="yes", reuse=False):
-    """in.dambreak_wall through lmp (or, with reuse, the finished run already in out); returns
-    the probe record, gauges and run figures."""
+def launch(hdx, out, H=0.3, tend=8.0, nprocs=1, variables=(), reuse=False, desc="rsph"):
+    """in.dambreak_wall through lmp into out, with -var NAME VALUE for each pair of variables,
+    unless reuse and a finished run is there; its run time in out/wall_s. Returns the log."""
     out.mkdir(parents=True, exist_ok=True)
     log = out / "log.lammps"
     if not (reuse and finished(log)):
         plugin = os.environ.get("RSPH_PLUGIN", str(ROOT / "build" / "riemannsphplugin.so"))
         cmd = lmp_command(nprocs) + ["-in", str(HERE / "in.dambreak_wall"), "-log", str(log), "-screen", "none",
                                      "-nocite", "-var", "plugin", plugin, "-var", "out", str(out),
-                                     "-var", "H", str(H), "-var", "Hdx", str(hdx), "-var", "tend", str(tend),
-                                     "-var", "pair", pair, "-var", "shift", shift, "-var", "probeopt", "pbody yes"]
-        print(f"      rsph      H/dx = {hdx} on {nprocs} rank(s) (log: {log})", flush=True)
+                                     "-var", "H", str(H), "-var", "Hdx", str(hdx), "-var", "tend", str(tend)]
+        for k, v in variables:
+            cmd += ["-var", k, str(v)]
+        print(f"      {desc:9s} H/dx = {hdx} on {nprocs} rank(s) (log: {log})", flush=True)
         t0 = time.perf_counter()
-        with follow_log(log, tend, desc=f"rsph H/dx={hdx}"):     # T = t sqrt(g/H), as the log
+        with follow_log(log, tend, desc=f"{desc} H/dx={hdx}"):     # T = t sqrt(g/H), as the log
             subprocess.run(cmd, check=True, cwd=HERE)
         (out / "wall_s").write_text(f"{time.perf_counter() - t0:.3f}\n")
+    return log
+
+
+def run_rsph(hdx, out, H=0.3, tend=8.0, nprocs=1, pair="", shift="yes", reuse=False):
+    """in.dambreak_wall through lmp (or, with reuse, the finished run already in out); returns
+    the probe record, gauges and run figures."""
+    log = launch(hdx, out, H, tend, nprocs, (("pair", pair), ("shift", shift), ("probeopt", "pbody yes")), reuse)
     loop = finished(log)
     wall = float((out / "wall_s").read_text()) if (out / "wall_s").exists() else float(loop[3])
     steps, natoms, nprocs = int(loop[8]), int(loop[11]), int(loop[5])
