@@ -44,6 +44,10 @@ EXP_H = {1: "Fig16_WaterLevels_H1_2.dat", 2: "Fig16_WaterLevels_H2_3.dat",
 PLATEAU = (3.0, 5.5)                        # t sqrt(g/H): after the impact, before the back wave
 IMPACT = (2.0, 3.2)                         # window of the first impact
 LEVELS_T = (0.0, 7.0)                       # water levels compared over this window
+# the same, per gauge H1-H4, up to the wave reflected from the wall (it reaches H4, H3, H2 at
+# T = 6.1, 6.8, 7.3 in the experiment and 5.3-5.7, 6.4-6.5, 7.1 in rsph's runs)
+BEFORE_RETURN_T = (7.0, 6.8, 6.3, 5.3)
+RETURN_LEVEL = {4: 0.45, 3: 0.40, 2: 0.45}  # h/H the reflected wave passes: above the layer, below its crest
 
 
 def experiment():
@@ -220,9 +224,20 @@ def level_error(gauges, exp_h, H=0.3, win=LEVELS_T):
     return errs
 
 
+def return_time(T, h, level, after=4.5):
+    """When the wave reflected from the wall reaches a gauge: h/H first above 'level' after T = 4.5."""
+    m = (T > after) & (h > level)
+    return float(T[m][0]) if m.any() else float("nan")
+
+
 def figures(run, exp):
     """The run's figures against the experiment, per sensor and gauge."""
-    f = {"sensor": {}, "levels": level_error(run["gauges"], exp["h"])}
+    g = run["gauges"]
+    f = {"sensor": {}, "levels": level_error(g, exp["h"]),
+         "levels_before_return": [level_error(g, exp["h"], win=(0.0, BEFORE_RETURN_T[k - 1]))[k - 1]
+                                  for k in range(1, 5)],
+         "return_T": {k: return_time(g[:, 0], g[:, k] / 0.3, lv) for k, lv in RETURN_LEVEL.items()},
+         "exp_return_T": {k: return_time(*exp["h"][k], lv) for k, lv in RETURN_LEVEL.items()}}
     for k in range(1, 5):
         Te, pe = exp["p"][k]
         ps, tp = impact(run["T"], run["sensor"][:, k - 1])
@@ -275,18 +290,21 @@ def plot(runs, exp, path):
 
 def table(runs):
     lines = ["| code | H/dx | particles | steps | run time [s] | ranks | particle-steps/s/core | "
-             + " | ".join(f"plateau s{k}" for k in range(1, 5)) + " | impact s1 (T) | levels err H1-H4 | past walls |",
-             "|---" * 12 + "|"]
+             + " | ".join(f"plateau s{k}" for k in range(1, 5)) + " | impact s1 (T) | levels err H1-H4 | before the return | return at H4 H3 H2 | past walls |",
+             "|---" * 16 + "|"]
     e = runs[0]["fig"]["sensor"]
     lines.append("| experiment (one event) | | | | | | | " + " | ".join(f"{e[k]['exp_plateau']:.3f}" for k in range(1, 5))
-                 + f" | {e[1]['exp_peak']:.2f} ({e[1]['exp_t_peak']:.3f}) | | |")
+                 + f" | {e[1]['exp_peak']:.2f} ({e[1]['exp_t_peak']:.3f}) | | | "
+                 + " ".join(f"{runs[0]['fig']['exp_return_T'][k]:.2f}" for k in (4, 3, 2)) + " | |")
     for r in runs:
         f = r["fig"]
         lines.append(f"| {r['code']} | {r['hdx']} | {r['natoms']} | {r['steps']} | {r['wall']:.0f} | {r['nprocs']} | "
                      f"{r['natoms'] * r['steps'] / r['wall'] / r['nprocs']:.3g} | "
                      + " | ".join(f"{f['sensor'][k]['plateau']:.3f}" for k in range(1, 5))
                      + f" | {f['sensor'][1]['peak']:.2f} ({f['sensor'][1]['t_peak']:.3f}) | "
-                     + " ".join(f"{100*e:.0f}%" for e in f["levels"])
+                     + " ".join(f"{100*e:.0f}%" for e in f["levels"]) + " | "
+                     + " ".join(f"{100*e:.0f}%" for e in f["levels_before_return"]) + " | "
+                     + " ".join(f"{f['return_T'][k]:.2f}" for k in (4, 3, 2))
                      + f" | {'-' if r['past_walls'] is None else r['past_walls']} |")
     return "\n".join(lines)
 
@@ -360,6 +378,17 @@ def main(argv=None):
                   f"{f['exp_plateau']:.3f} ({100*err:+.0f}%; checked from H/dx = 80 on)", flush=True)
         checks.append(Check("dambreak_wall", f"s1 wet time H/dx={r['hdx']}", f["t_wet"], f["exp_t_wet"], 0.10,
                             "rel", **common))
+        # the water levels up to the reflected wave (its arrival, 0.3-0.8 T early in every run, is
+        # printed: over the whole window it dominates the error at H3 and H4)
+        lv = r["fig"]["levels_before_return"]
+        ret = r["fig"]["return_T"]
+        print(f"INFO  dambreak_wall  water levels H/dx={r['hdx']}: error H1-H4 "
+              + " ".join(f"{100*e:.1f}%" for e in r["fig"]["levels"]) + " over T in [0, 7], "
+              + " ".join(f"{100*e:.1f}%" for e in lv) + " before the reflected wave; it reaches H4, H3, H2 at T = "
+              + ", ".join(f"{ret[k]:.2f} ({r['fig']['exp_return_T'][k]:.2f})" for k in (4, 3, 2)), flush=True)
+        if r["hdx"] >= 80:
+            checks.append(Check("dambreak_wall", f"levels before the return H/dx={r['hdx']} (worst of H1-H4)",
+                                max(lv), 0, 0.15, "max", **common))
     for c in checks:
         print(c.line(), flush=True)
     return finish(checks, a.report)
