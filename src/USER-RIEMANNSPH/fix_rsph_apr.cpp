@@ -520,6 +520,14 @@ template <int DIM> void FixRsphApr::shepard(const RsphKernel &k)
 
 // forward: the interpolated rho, v and transport velocity of the passive particles, or the seen
 // marks
+// the interpolation's pair list and sums, the seen flags (the refinement flag is a per-atom
+// property that fix property/atom counts)
+double FixRsphApr::memory_usage()
+{
+  return (double) (mixrow.capacity() + mixstart.capacity() + mixj.capacity() + seen.capacity()) * sizeof(int) +
+      (double) shep.capacity() * sizeof(double);
+}
+
 int FixRsphApr::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;

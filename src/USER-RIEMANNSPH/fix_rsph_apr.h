@@ -52,6 +52,7 @@ class FixRsphApr : public Fix, public RsphLevels {
   void setup_pre_exchange() override;
   void pre_exchange() override;
   double compute_vector(int) override;
+  double memory_usage() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;

@@ -322,6 +322,7 @@ void FixRsphIntegrate::setup(int /*vflag*/)
                "(cfl {} * R/(c+|v|)): use 'timestep {:.6g}' or smaller, or 'dt adaptive'",
                update->dt, limit, cfl, limit);
   }
+  grow(atom->nlocal);    // the stage arrays now, so that the run's memory count has them
 }
 
 // the CFL step, and with state_good the fast state check (see state_ok) in the same pass over
@@ -535,6 +536,12 @@ void FixRsphIntegrate::grow(int n)
   memory->grow(kvol, nmax, "rsph/integrate:kvol");
   memory->grow(km, nmax, "rsph/integrate:km");
   memory->grow(kmom, nmax, 3, "rsph/integrate:kmom");
+}
+
+// the stage copies and rate sums of grow(), per atom (owned + ghost rows)
+double FixRsphIntegrate::memory_usage()
+{
+  return (double) nmax * 16 * sizeof(double);
 }
 
 // ksum += w * (current rates)

@@ -39,6 +39,7 @@ class FixRsphIntegrate : public Fix {
   void end_of_step() override;
   double compute_scalar() override;
   double compute_vector(int) override;
+  double memory_usage() override;
 
   double cfl_limit_dt(bool *state_good = nullptr);    // largest stable dt now (collective)
 
