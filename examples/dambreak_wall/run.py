@@ -214,11 +214,13 @@ def plateau(T, p, win=PLATEAU):
 
 
 def level_error(gauges, exp_h, H=0.3, win=LEVELS_T):
-    """Per gauge: mean |h - h_exp| over the window, relative to the mean experimental level."""
+    """Per gauge: mean |h - h_exp| over the window (one for all, or one per gauge H1-H4),
+    relative to the mean experimental level."""
+    wins = [win] * 4 if np.ndim(win) == 1 else win
     errs = []
     for k in range(1, 5):
         Te, he = exp_h[k]
-        m = (Te >= win[0]) & (Te <= win[1])
+        m = (Te >= wins[k - 1][0]) & (Te <= wins[k - 1][1])
         hs = np.interp(Te[m], gauges[:, 0], gauges[:, k] / H)
         errs.append(float(np.mean(np.abs(hs - he[m])) / np.mean(he[m])))
     return errs
@@ -234,8 +236,7 @@ def figures(run, exp):
     """The run's figures against the experiment, per sensor and gauge."""
     g = run["gauges"]
     f = {"sensor": {}, "levels": level_error(g, exp["h"]),
-         "levels_before_return": [level_error(g, exp["h"], win=(0.0, BEFORE_RETURN_T[k - 1]))[k - 1]
-                                  for k in range(1, 5)],
+         "levels_before_return": level_error(g, exp["h"], win=[(0.0, t) for t in BEFORE_RETURN_T]),
          "return_T": {k: return_time(g[:, 0], g[:, k] / 0.3, lv) for k, lv in RETURN_LEVEL.items()},
          "exp_return_T": {k: return_time(*exp["h"][k], lv) for k, lv in RETURN_LEVEL.items()}}
     for k in range(1, 5):

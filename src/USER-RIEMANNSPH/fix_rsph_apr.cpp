@@ -518,8 +518,6 @@ template <int DIM> void FixRsphApr::shepard(const RsphKernel &k)
   comm->forward_comm(this);
 }
 
-// forward: the interpolated rho, v and transport velocity of the passive particles, or the seen
-// marks
 // the interpolation's pair list and sums, the seen flags (the refinement flag is a per-atom
 // property that fix property/atom counts)
 double FixRsphApr::memory_usage()
@@ -528,6 +526,8 @@ double FixRsphApr::memory_usage()
       (double) shep.capacity() * sizeof(double);
 }
 
+// forward: the interpolated rho, v and transport velocity of the passive particles, or the seen
+// marks
 int FixRsphApr::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;

@@ -524,6 +524,10 @@ void FixRsphIntegrate::check_state(bool at_setup)
              saved);
 }
 
+// doubles per atom that grow() makes: for x, V, m and m v (3 + 1 + 1 + 3) the stage copy and the
+// rate sum
+static constexpr int STAGE_DOUBLES = 2 * (3 + 1 + 1 + 3);
+
 void FixRsphIntegrate::grow(int n)
 {
   if (n <= nmax) return;
@@ -538,10 +542,10 @@ void FixRsphIntegrate::grow(int n)
   memory->grow(kmom, nmax, 3, "rsph/integrate:kmom");
 }
 
-// the stage copies and rate sums of grow(), per atom (owned + ghost rows)
+// the arrays of grow(), owned and ghost rows
 double FixRsphIntegrate::memory_usage()
 {
-  return (double) nmax * 16 * sizeof(double);
+  return (double) nmax * STAGE_DOUBLES * sizeof(double);
 }
 
 // ksum += w * (current rates)

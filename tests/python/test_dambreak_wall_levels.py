@@ -28,6 +28,6 @@ def test_levels_before_the_return_leave_out_the_reflected_wave():
     hs = np.where(T < 5.0, 0.275, 0.8)            # 10% high, then a wave the experiment has later
     gauges = np.column_stack([T] + [0.3 * hs] * 4)
     whole = dbw.level_error(gauges, exp_h)
-    before = [dbw.level_error(gauges, exp_h, win=(0.0, 4.9))[k - 1] for k in range(1, 5)]
+    before = dbw.level_error(gauges, exp_h, win=[(0.0, 4.9)] * 4)
     assert all(abs(e - 0.10) < 1e-9 for e in before)
     assert all(e > 0.5 for e in whole)
